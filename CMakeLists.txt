@@ -1,0 +1,69 @@
+# SPDX-License-Identifier: Apache-2.0
+# msum: exact Minkowski sums of planar polygons (Agarwal, Flato & Halperin 2002).
+cmake_minimum_required(VERSION 3.20)
+project(msum VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1")
+
+option(MSUM_BUILD_TESTS "Build the unit and property tests" ON)
+option(MSUM_BUILD_CLI "Build the msum command-line tool" ON)
+option(MSUM_BUILD_BENCH "Build the Google Benchmark suite" OFF)
+option(MSUM_CGAL_ORACLE "Build the CGAL differential test and comparison bench (test-only)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# One static library per module; each links only the modules above it (DESIGN.md, "Modules").
+function(msum_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(msum_${name} STATIC ${srcs})
+  target_include_directories(msum_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(msum_${name} PUBLIC ${M_DEPS})
+endfunction()
+
+msum_module(kernel)
+target_include_directories(msum_kernel PUBLIC ${GMP_INCLUDE_DIR})
+target_link_libraries(msum_kernel PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+msum_module(polygon DEPS msum_kernel)
+msum_module(decompose DEPS msum_polygon)
+msum_module(arrangement DEPS msum_kernel)
+msum_module(sum DEPS msum_decompose msum_arrangement)
+msum_module(io DEPS msum_sum)
+
+add_library(msum INTERFACE)
+target_link_libraries(msum INTERFACE msum_io msum_sum msum_decompose msum_arrangement msum_polygon msum_kernel)
+add_library(msum::msum ALIAS msum)
+
+if(MSUM_BUILD_CLI)
+  find_package(CLI11 CONFIG REQUIRED)
+  file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  add_executable(msum_cli ${cli_srcs})
+  set_target_properties(msum_cli PROPERTIES OUTPUT_NAME msum)
+  target_link_libraries(msum_cli PRIVATE msum CLI11::CLI11)
+endif()
+
+if(MSUM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(MSUM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: Apache-2.0
+// Exact geometric kernel: grid points, rational points and filtered exact predicates.
+//
+// Input coordinates are integers with |c| <= kMaxAbsCoord = 2^31 - 1 (checked when a polygon is
+// built). Points constructed by the algorithms (Steiner points, intersections, sums of rational
+// points) are exact rationals (RatPoint). Every predicate is decided exactly: a floating-point
+// filter answers only when its error bound proves the sign, otherwise the exact GMP evaluation
+// runs. No epsilon anywhere.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <compare>
+#include <cstdint>
+#include <string>
+
+namespace msum {
+
+using Coord = std::int64_t;
+
+/// Largest admissible |coordinate| of an input vertex: 2^31 - 1. With it, sums of two input
+/// points (|c| < 2^32) and differences of such sums (|d| < 2^33) keep every integer predicate
+/// below inside __int128 (see each predicate's bound).
+inline constexpr int kCoordBits = 31;
+inline constexpr Coord kMaxAbsCoord = (Coord{1} << kCoordBits) - 1;
+
+inline constexpr bool in_exact_range(Coord c) { return c >= -kMaxAbsCoord && c <= kMaxAbsCoord; }
+
+enum class Sign : std::int8_t { Negative = -1, Zero = 0, Positive = 1 };
+
+inline Sign operator-(Sign s) { return static_cast<Sign>(-static_cast<int>(s)); }
+template <class T>
+inline Sign sign_of(const T& v) {
+  return v > 0 ? Sign::Positive : (v < 0 ? Sign::Negative : Sign::Zero);
+}
+inline Sign sign_of(const mpq_class& v) { return static_cast<Sign>(sgn(v)); }
+inline Sign sign_of(const mpz_class& v) { return static_cast<Sign>(sgn(v)); }
+
+/// A grid point. Lexicographic order (x, then y).
+struct Point {
+  Coord x = 0;
+  Coord y = 0;
+  friend auto operator<=>(const Point&, const Point&) = default;
+};
+
+inline Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
+inline Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
+
+/// An exact rational point, with double approximations for the filters.
+/// Invariant: fx, fy are the values of x, y rounded toward zero (mpq_get_d), so
+/// |fx - x| <= 2^-52 |x| and likewise for y.
+class RatPoint {
+ public:
+  RatPoint() = default;
+  RatPoint(const Point& p);  // NOLINT(google-explicit-constructor): every grid point is a RatPoint
+  RatPoint(mpq_class x, mpq_class y);
+
+  const mpq_class& x() const { return x_; }
+  const mpq_class& y() const { return y_; }
+  double fx() const { return fx_; }
+  double fy() const { return fy_; }
+  bool is_integer() const { return x_.get_den() == 1 && y_.get_den() == 1; }
+  /// The grid point, if is_integer() and in int64 range; otherwise throws InternalError.
+  Point to_point() const;
+  /// "x y" with exact p/q coordinates, e.g. "7/2 -3".
+  std::string to_string() const;
+
+  friend bool operator==(const RatPoint& a, const RatPoint& b) { return a.x_ == b.x_ && a.y_ == b.y_; }
+
+ private:
+  mpq_class x_, y_;
+  double fx_ = 0, fy_ = 0;
+};
+
+RatPoint operator+(const RatPoint& a, const RatPoint& b);
+RatPoint operator-(const RatPoint& a, const RatPoint& b);
+
+// ---- Predicates on grid points -------------------------------------------------------------
+// Inputs are sums of at most two input points: |c| < 2^32.
+
+/// Sign of the cross product (b - a) x (c - a): Positive when a, b, c turn left (counter-clockwise).
+/// Degree 2; differences < 2^33, products < 2^66, result < 2^67: exact in __int128.
+Sign orientation(const Point& a, const Point& b, const Point& c);
+
+// ---- Predicates on rational points (filtered, exact fallback) ------------------------------
+
+/// As above for rational points. Filter: double evaluation with a forward error bound of
+/// 2^-49 * M where M is the sum of the absolute products; exact fallback in GMP rationals.
+Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c);
+
+/// Sign(a.x - b.x), Sign(a.y - b.y), and lexicographic (x, then y). Degree 1.
+Sign compare_x(const RatPoint& a, const RatPoint& b);
+Sign compare_y(const RatPoint& a, const RatPoint& b);
+Sign compare_xy(const RatPoint& a, const RatPoint& b);
+
+/// Strict weak order for sorting and maps: lexicographic.
+struct RatPointLess {
+  bool operator()(const RatPoint& a, const RatPoint& b) const { return compare_xy(a, b) == Sign::Negative; }
+};
+
+/// Sign of the dot product (b - a) . (c - a). Degree 2.
+Sign dot_sign(const RatPoint& a, const RatPoint& b, const RatPoint& c);
+
+/// Compares the directions of the vectors u = a - o and v = b - o by their angle measured
+/// counter-clockwise from the positive x axis, in [0, 2 pi). Negative when angle(u) < angle(v).
+/// Both vectors must be non-zero. Degree 2 (a half-plane test, then an orientation).
+Sign compare_angle(const RatPoint& o, const RatPoint& a, const RatPoint& b);
+
+/// True when p lies on the closed segment [a, b] (a != b).
+bool on_segment(const RatPoint& p, const RatPoint& a, const RatPoint& b);
+
+/// True when p lies strictly between a and b on segment [a, b] (not at an endpoint).
+bool in_segment_interior(const RatPoint& p, const RatPoint& a, const RatPoint& b);
+
+/// How two closed segments [a, b] and [c, d] (each of positive length) meet.
+enum class SegmentMeet {
+  Disjoint,
+  Point,    ///< exactly one common point (a crossing, a T-junction or a shared endpoint)
+  Overlap,  ///< collinear with a common part of positive length
+};
+
+struct SegmentIntersection {
+  SegmentMeet kind = SegmentMeet::Disjoint;
+  RatPoint first;   ///< the common point, or the lexicographically smaller end of the overlap
+  RatPoint second;  ///< the larger end of the overlap (Overlap only)
+};
+
+/// Exact intersection of two closed segments. The common point is built exactly (degree 3 over
+/// degree 2 in the coordinates).
+SegmentIntersection intersect_segments(const RatPoint& a, const RatPoint& b, const RatPoint& c,
+                                       const RatPoint& d);
+
+/// Cheap exact test: do closed segments [a, b] and [c, d] share a point?
+bool segments_intersect(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d);
+
+/// The intersection point of the lines a + s (b - a) and c + t (d - c); the lines must not be
+/// parallel (checked: throws InternalError).
+RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d);
+
+/// Twice the signed area of the triangle a, b, c (exact).
+mpq_class cross(const RatPoint& a, const RatPoint& b, const RatPoint& c);
+
+// ---- Instrumentation -----------------------------------------------------------------------
+
+/// Counts of predicate evaluations since the last reset (not thread-safe; msum is single-threaded).
+struct PredicateCounters {
+  std::uint64_t filtered = 0;  ///< predicates decided by the floating-point filter
+  std::uint64_t exact = 0;     ///< predicates that needed the exact fallback
+  std::uint64_t constructions = 0;  ///< exact intersection points built
+};
+PredicateCounters& predicate_counters();
+
+}  // namespace msum

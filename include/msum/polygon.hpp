@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: Apache-2.0
+// Polygon model: validated grid polygons (with holes, and sets of them) and exact rational rings.
+#pragma once
+
+#include <vector>
+
+#include "msum/error.hpp"
+#include "msum/kernel.hpp"
+
+namespace msum {
+
+using Ring = std::vector<Point>;        ///< vertices in order, closing edge implied
+using RatRing = std::vector<RatPoint>;  ///< same, with exact rational vertices
+
+/// Twice the signed area of a ring (positive when counter-clockwise). Exact.
+mpq_class twice_signed_area(const Ring& ring);
+mpq_class twice_signed_area(const RatRing& ring);
+
+/// A simple polygon on the grid: at least three distinct vertices, no repeated vertex, no
+/// zero-length edge, positive area, no two edges meeting except consecutive ones at their shared
+/// vertex. Collinear vertices are kept (they are legal input). Immutable once built.
+class Polygon {
+ public:
+  Polygon() = default;
+  /// Validates `ring` (see ErrorCode) and orients it counter-clockwise. Errors carry ring = -1;
+  /// PolygonWithHoles::from_rings fills in the ring index.
+  static Result<Polygon> from_ring(Ring ring);
+
+  const Ring& vertices() const { return vertices_; }
+  std::size_t size() const { return vertices_.size(); }
+  const Point& operator[](std::size_t i) const { return vertices_[i]; }
+  /// Exact area (positive).
+  mpq_class area() const;
+  /// True when no vertex is reflex (collinear vertices allowed).
+  bool is_convex() const;
+  /// The same ring, clockwise (how holes are stored).
+  Polygon reversed() const;
+  bool is_counter_clockwise() const;
+
+ private:
+  explicit Polygon(Ring v) : vertices_(std::move(v)) {}
+  Ring vertices_;
+};
+
+/// A polygon with holes: outer ring counter-clockwise, holes clockwise, each hole strictly
+/// inside the outer ring except that rings may touch each other at isolated points; rings never
+/// cross or share an edge.
+class PolygonWithHoles {
+ public:
+  PolygonWithHoles() = default;
+  explicit PolygonWithHoles(Polygon outer) : outer_(std::move(outer)) {}
+  /// rings[0] is the outer ring, the rest are holes; orientation is normalised silently.
+  static Result<PolygonWithHoles> from_rings(std::vector<Ring> rings);
+
+  const Polygon& outer() const { return outer_; }
+  const std::vector<Polygon>& holes() const { return holes_; }  ///< clockwise
+  bool has_holes() const { return !holes_.empty(); }
+  /// Exact area: outer minus holes.
+  mpq_class area() const;
+  std::size_t vertex_count() const;
+
+ private:
+  Polygon outer_;
+  std::vector<Polygon> holes_;
+};
+
+/// Several polygons with holes, read as the union of their closed point sets.
+class PolygonSet {
+ public:
+  PolygonSet() = default;
+  explicit PolygonSet(std::vector<PolygonWithHoles> polygons) : polygons_(std::move(polygons)) {}
+  const std::vector<PolygonWithHoles>& polygons() const { return polygons_; }
+  std::size_t vertex_count() const;
+
+ private:
+  std::vector<PolygonWithHoles> polygons_;
+};
+
+/// Where a point lies relative to a closed region.
+enum class Location { Outside, Boundary, Inside };
+
+/// Exact point location in a polygon with holes (O(n)).
+Location locate(const PolygonWithHoles& polygon, const RatPoint& p);
+/// Exact point location in a simple ring given in either orientation (O(n)).
+Location locate(const RatRing& ring, const RatPoint& p);
+
+/// A polygon with holes with exact rational vertices (results, decomposition pieces).
+struct RatPolygonWithHoles {
+  RatRing outer;               ///< counter-clockwise
+  std::vector<RatRing> holes;  ///< clockwise
+  friend bool operator==(const RatPolygonWithHoles&, const RatPolygonWithHoles&) = default;
+};
+
+RatRing to_rat_ring(const Ring& ring);
+RatPolygonWithHoles to_rat(const PolygonWithHoles& polygon);
+
+/// Canonical form (DESIGN.md, "Exactness contract"): collinear vertices removed, outer
+/// counter-clockwise, holes clockwise, each ring starting at its lexicographically smallest
+/// vertex, holes sorted, polygons sorted (rings compare by their vertex sequences).
+void canonicalize(RatRing& ring, bool counter_clockwise);
+void canonicalize(std::vector<RatPolygonWithHoles>& polygons);
+
+/// Exact area of a set of rational polygons with holes (outer minus holes, summed).
+mpq_class area(const std::vector<RatPolygonWithHoles>& polygons);
+
+}  // namespace msum

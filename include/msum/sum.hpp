@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: Apache-2.0
+// Minkowski sums: convex + convex, and the decomposition pipeline of the paper (Section 2).
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "msum/decompose.hpp"
+#include "msum/polygon.hpp"
+
+namespace msum {
+
+/// Exact Minkowski sum of two convex pieces by merging their edge sequences by angle, O(m + n).
+/// The result is counter-clockwise, strictly convex (collinear vertices removed) and starts at
+/// its lexicographically smallest vertex.
+ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b);
+
+enum class SumMethod { Auto, Decomposition, ReducedConvolution, FullConvolution };
+enum class UnionMethod { Arrangement, Incremental, DivideConquer };
+
+struct SumOptions {
+  SumMethod method = SumMethod::Auto;
+  DecompositionOptions decomposition_p;
+  DecompositionOptions decomposition_q;
+  UnionMethod union_method = UnionMethod::Arrangement;
+  bool keep_details = false;  ///< also return the pieces and the arrangement (for pictures)
+};
+
+struct SumStats {
+  std::size_t pieces_p = 0;
+  std::size_t pieces_q = 0;
+  std::size_t convex_sums = 0;            ///< pairs P_i + Q_j summed
+  std::size_t input_segments = 0;         ///< edges of all convex sums
+  std::size_t arrangement_vertices = 0;
+  std::size_t arrangement_edges = 0;
+  std::size_t arrangement_faces = 0;      ///< bounded face cycles
+  std::size_t output_vertices = 0;
+  std::size_t holes = 0;
+  double ms_decompose = 0;
+  double ms_convex_sums = 0;
+  double ms_union = 0;
+  std::uint64_t predicates_filtered = 0;
+  std::uint64_t predicates_exact = 0;
+  std::uint64_t constructions = 0;
+};
+
+struct SumResult {
+  std::vector<RatPolygonWithHoles> polygons;  ///< canonical (polygon.hpp, canonicalize)
+  SumStats stats;
+  // Filled only with SumOptions::keep_details:
+  std::vector<ConvexPiece> pieces_p, pieces_q;
+  std::vector<std::pair<RatPoint, RatPoint>> arrangement_edges;
+};
+
+/// P + Q for closed polygonal sets. Method Auto currently means Decomposition. Errors:
+/// Unsupported for a method not built yet or a decomposition that cannot take an input.
+Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options = {});
+
+/// The union of convex pieces (each counter-clockwise), by the arrangement algorithm: build the
+/// arrangement of all their edges, give every face its coverage count, and return the boundary
+/// of the covered region as canonical polygons with holes. Fills the arrangement fields of stats.
+std::vector<RatPolygonWithHoles> union_of_convex(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr,
+                                                 std::vector<std::pair<RatPoint, RatPoint>>* edges = nullptr);
+
+}  // namespace msum

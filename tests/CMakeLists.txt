@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: Apache-2.0
+# Unit and property tests (GoogleTest); the CGAL oracle is a separate, test-only target.
+find_package(GTest REQUIRED)
+file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/property/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(msum_tests ${test_srcs})
+target_include_directories(msum_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(msum_tests PRIVATE msum GTest::gtest GTest::gtest_main)
+target_compile_definitions(msum_tests PRIVATE MSUM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+include(GoogleTest)
+gtest_discover_tests(msum_tests DISCOVERY_TIMEOUT 60)
+
+if(MSUM_BUILD_CLI)
+  file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+  foreach(t ${cli_tests})
+    get_filename_component(n ${t} NAME_WE)
+    add_test(NAME cli_${n} COMMAND bash ${t} $<TARGET_FILE:msum_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  endforeach()
+endif()
+
+if(MSUM_CGAL_ORACLE)
+  add_subdirectory(oracle)
+endif()

@@ -32,6 +32,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 function(msum_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT srcs)  # a module with no sources yet still configures
+    set(srcs ${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp)
+    file(WRITE ${srcs} "// empty module\n")
+  endif()
   add_library(msum_${name} STATIC ${srcs})
   target_include_directories(msum_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

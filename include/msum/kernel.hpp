@@ -46,6 +46,12 @@ struct Point {
 inline Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
 inline Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
 
+namespace detail {
+/// Integer coordinates below 2^kSmallBits in magnitude take the __int128 fast paths: an
+/// orientation then needs < 2^(2*37+1) and an intersection numerator < 2^114.
+inline constexpr int kSmallBits = 36;
+}  // namespace detail
+
 /// An exact rational point, with double approximations for the filters.
 /// Invariant: fx, fy are the values of x, y rounded toward zero (mpq_get_d), so
 /// |fx - x| <= 2^-52 |x| and likewise for y.
@@ -60,6 +66,10 @@ class RatPoint {
   double fx() const { return fx_; }
   double fy() const { return fy_; }
   bool is_integer() const { return x_.get_den() == 1 && y_.get_den() == 1; }
+  /// Integer coordinates with |c| < 2^detail::kSmallBits: then ix(), iy() hold them.
+  bool is_small() const { return small_; }
+  std::int64_t ix() const { return ix_; }
+  std::int64_t iy() const { return iy_; }
   /// The grid point, if is_integer() and in int64 range; otherwise throws InternalError.
   Point to_point() const;
   /// "x y" with exact p/q coordinates, e.g. "7/2 -3".
@@ -70,6 +80,8 @@ class RatPoint {
  private:
   mpq_class x_, y_;
   double fx_ = 0, fy_ = 0;
+  std::int64_t ix_ = 0, iy_ = 0;
+  bool small_ = true;
 };
 
 RatPoint operator+(const RatPoint& a, const RatPoint& b);

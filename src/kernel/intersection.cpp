@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: Apache-2.0
+// Exact segment intersection: classification by orientations, exact construction of the point.
+#include <utility>
+
+#include "msum/error.hpp"
+#include "msum/kernel.hpp"
+
+namespace msum {
+
+namespace {
+
+using i128 = __int128;
+
+mpz_class to_mpz(i128 v) {
+  bool neg = v < 0;
+  unsigned __int128 m = neg ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+  std::uint64_t words[2] = {static_cast<std::uint64_t>(m), static_cast<std::uint64_t>(m >> 64)};
+  mpz_class z;
+  mpz_import(z.get_mpz_t(), 2, -1, sizeof(std::uint64_t), 0, 0, words);
+  if (neg) z = -z;
+  return z;
+}
+
+// Small integer inputs (|c| < 2^36): denominators < 2^75 and numerators < 2^114, in __int128.
+RatPoint small_line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
+  const i128 abx = b.ix() - a.ix(), aby = b.iy() - a.iy();
+  const i128 cdx = d.ix() - c.ix(), cdy = d.iy() - c.iy();
+  const i128 acx = c.ix() - a.ix(), acy = c.iy() - a.iy();
+  i128 den = abx * cdy - aby * cdx;
+  MSUM_CHECK(den != 0);
+  i128 t = acx * cdy - acy * cdx;  // p = a + (t / den) (b - a)
+  i128 nx = static_cast<i128>(a.ix()) * den + t * abx;
+  i128 ny = static_cast<i128>(a.iy()) * den + t * aby;
+  mpz_class zden = to_mpz(den);
+  mpq_class x(to_mpz(nx), zden), y(to_mpz(ny), zden);
+  return RatPoint(std::move(x), std::move(y));
+}
+
+}  // namespace
+
+RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
+  ++predicate_counters().constructions;
+  if (a.is_small() && b.is_small() && c.is_small() && d.is_small()) return small_line_intersection(a, b, c, d);
+  mpq_class abx = b.x() - a.x(), aby = b.y() - a.y();
+  mpq_class cdx = d.x() - c.x(), cdy = d.y() - c.y();
+  mpq_class den = abx * cdy - aby * cdx;
+  MSUM_CHECK(sgn(den) != 0);
+  mpq_class t = ((c.x() - a.x()) * cdy - (c.y() - a.y()) * cdx) / den;
+  return RatPoint(a.x() + t * abx, a.y() + t * aby);
+}
+
+bool segments_intersect(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
+  Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  if (o1 != Sign::Zero && o1 == o2) return false;
+  Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o3 != Sign::Zero && o3 == o4) return false;
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    // Collinear: the lexicographic extents must overlap.
+    const RatPoint& lo1 = compare_xy(a, b) == Sign::Negative ? a : b;
+    const RatPoint& hi1 = &lo1 == &a ? b : a;
+    const RatPoint& lo2 = compare_xy(c, d) == Sign::Negative ? c : d;
+    const RatPoint& hi2 = &lo2 == &c ? d : c;
+    return compare_xy(lo1, hi2) != Sign::Positive && compare_xy(lo2, hi1) != Sign::Positive;
+  }
+  return true;
+}
+
+SegmentIntersection intersect_segments(const RatPoint& a, const RatPoint& b, const RatPoint& c,
+                                       const RatPoint& d) {
+  SegmentIntersection r;
+  Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  if (o1 != Sign::Zero && o1 == o2) return r;
+  Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o3 != Sign::Zero && o3 == o4) return r;
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    const RatPoint& lo1 = compare_xy(a, b) == Sign::Negative ? a : b;
+    const RatPoint& hi1 = &lo1 == &a ? b : a;
+    const RatPoint& lo2 = compare_xy(c, d) == Sign::Negative ? c : d;
+    const RatPoint& hi2 = &lo2 == &c ? d : c;
+    const RatPoint& lo = compare_xy(lo1, lo2) == Sign::Negative ? lo2 : lo1;
+    const RatPoint& hi = compare_xy(hi1, hi2) == Sign::Negative ? hi1 : hi2;
+    Sign s = compare_xy(lo, hi);
+    if (s == Sign::Positive) return r;
+    r.first = lo;
+    if (s == Sign::Zero) {
+      r.kind = SegmentMeet::Point;
+    } else {
+      r.kind = SegmentMeet::Overlap;
+      r.second = hi;
+    }
+    return r;
+  }
+  r.kind = SegmentMeet::Point;
+  if (o1 == Sign::Zero) {
+    r.first = c;
+  } else if (o2 == Sign::Zero) {
+    r.first = d;
+  } else if (o3 == Sign::Zero) {
+    r.first = a;
+  } else if (o4 == Sign::Zero) {
+    r.first = b;
+  } else {
+    r.first = line_intersection(a, b, c, d);
+  }
+  return r;
+}
+
+}  // namespace msum

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: Apache-2.0
+// Filtered exact predicates: orientation, comparisons, dot sign, angle order, point on segment.
+//
+// Each predicate tries, in order: the __int128 path when every input is a small integer point
+// (exact, no filter needed), a double evaluation with a forward error bound, and the exact GMP
+// evaluation. Bounds are stated per predicate.
+#include <cmath>
+
+#include "msum/kernel.hpp"
+
+namespace msum {
+
+namespace {
+
+using i128 = __int128;
+
+// Unit roundoff u = 2^-53. Inputs carry relative error <= 2u (mpq_get_d truncates).
+// orientation: det = (bx-ax)(cy-ay) - (by-ay)(cx-ax). With S = |ax|+|bx| etc., each difference
+// has absolute error <= 3.01u S, each product <= 7.1u S S', the final difference <= 8.2u M
+// where M = (|ax|+|bx|)(|ay|+|cy|) + (|ay|+|by|)(|ax|+|cx|). We use 16u M = 2^-49 M.
+constexpr double kOrientBound = 0x1p-49;
+// Degree-1 comparisons: |fa - a| <= 2u|a|, and the subtraction adds u: decided when
+// |fa - fb| > 8u (|fa| + |fb|) = 2^-50 (|fa| + |fb|).
+constexpr double kCompareBound = 0x1p-50;
+
+Sign exact_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
+  ++predicate_counters().exact;
+  mpq_class det = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  return sign_of(det);
+}
+
+Sign small_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
+  // |coords| < 2^36: differences < 2^37, products < 2^74, difference < 2^75.
+  i128 det = static_cast<i128>(b.ix() - a.ix()) * (c.iy() - a.iy()) -
+             static_cast<i128>(b.iy() - a.iy()) * (c.ix() - a.ix());
+  return sign_of(det);
+}
+
+template <class Exact>
+Sign filtered_compare(double fa, double fb, Exact exact) {
+  double diff = fa - fb;
+  double bound = kCompareBound * (std::fabs(fa) + std::fabs(fb));
+  if (diff > bound) {
+    ++predicate_counters().filtered;
+    return Sign::Positive;
+  }
+  if (diff < -bound) {
+    ++predicate_counters().filtered;
+    return Sign::Negative;
+  }
+  ++predicate_counters().exact;
+  return exact();
+}
+
+}  // namespace
+
+Sign orientation(const Point& a, const Point& b, const Point& c) {
+  // Inputs |c| < 2^32: differences < 2^33, products < 2^66, result < 2^67.
+  i128 det = static_cast<i128>(b.x - a.x) * (c.y - a.y) - static_cast<i128>(b.y - a.y) * (c.x - a.x);
+  return sign_of(det);
+}
+
+Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
+  if (a.is_small() && b.is_small() && c.is_small()) {
+    ++predicate_counters().filtered;
+    return small_orientation(a, b, c);
+  }
+  const double abx = b.fx() - a.fx(), aby = b.fy() - a.fy();
+  const double acx = c.fx() - a.fx(), acy = c.fy() - a.fy();
+  const double det = abx * acy - aby * acx;
+  const double m = (std::fabs(a.fx()) + std::fabs(b.fx())) * (std::fabs(a.fy()) + std::fabs(c.fy())) +
+                   (std::fabs(a.fy()) + std::fabs(b.fy())) * (std::fabs(a.fx()) + std::fabs(c.fx()));
+  const double bound = kOrientBound * m;
+  if (det > bound) {
+    ++predicate_counters().filtered;
+    return Sign::Positive;
+  }
+  if (det < -bound) {
+    ++predicate_counters().filtered;
+    return Sign::Negative;
+  }
+  return exact_orientation(a, b, c);
+}
+
+Sign compare_x(const RatPoint& a, const RatPoint& b) {
+  if (a.is_small() && b.is_small()) return sign_of(a.ix() - b.ix());
+  return filtered_compare(a.fx(), b.fx(), [&] { return sign_of(cmp(a.x(), b.x())); });
+}
+
+Sign compare_y(const RatPoint& a, const RatPoint& b) {
+  if (a.is_small() && b.is_small()) return sign_of(a.iy() - b.iy());
+  return filtered_compare(a.fy(), b.fy(), [&] { return sign_of(cmp(a.y(), b.y())); });
+}
+
+Sign compare_xy(const RatPoint& a, const RatPoint& b) {
+  Sign s = compare_x(a, b);
+  return s != Sign::Zero ? s : compare_y(a, b);
+}
+
+Sign dot_sign(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
+  if (a.is_small() && b.is_small() && c.is_small()) {
+    i128 dot = static_cast<i128>(b.ix() - a.ix()) * (c.ix() - a.ix()) +
+               static_cast<i128>(b.iy() - a.iy()) * (c.iy() - a.iy());
+    return sign_of(dot);
+  }
+  // Same error analysis as orientation.
+  const double dot = (b.fx() - a.fx()) * (c.fx() - a.fx()) + (b.fy() - a.fy()) * (c.fy() - a.fy());
+  const double m = (std::fabs(a.fx()) + std::fabs(b.fx())) * (std::fabs(a.fx()) + std::fabs(c.fx())) +
+                   (std::fabs(a.fy()) + std::fabs(b.fy())) * (std::fabs(a.fy()) + std::fabs(c.fy()));
+  const double bound = kOrientBound * m;
+  if (dot > bound) {
+    ++predicate_counters().filtered;
+    return Sign::Positive;
+  }
+  if (dot < -bound) {
+    ++predicate_counters().filtered;
+    return Sign::Negative;
+  }
+  ++predicate_counters().exact;
+  mpq_class e = (b.x() - a.x()) * (c.x() - a.x()) + (b.y() - a.y()) * (c.y() - a.y());
+  return sign_of(e);
+}
+
+namespace {
+// Upper half: angle in [0, pi). Vector v = p - o must be non-zero.
+bool in_upper_half(const RatPoint& o, const RatPoint& p) {
+  Sign dy = compare_y(p, o);
+  return dy == Sign::Positive || (dy == Sign::Zero && compare_x(p, o) == Sign::Positive);
+}
+}  // namespace
+
+Sign compare_angle(const RatPoint& o, const RatPoint& a, const RatPoint& b) {
+  bool ua = in_upper_half(o, a), ub = in_upper_half(o, b);
+  if (ua != ub) return ua ? Sign::Negative : Sign::Positive;
+  // Same half-plane: b counter-clockwise of a means angle(a) < angle(b).
+  return -orientation(o, a, b);
+}
+
+bool on_segment(const RatPoint& p, const RatPoint& a, const RatPoint& b) {
+  if (orientation(a, b, p) != Sign::Zero) return false;
+  Sign s1 = compare_xy(a, p), s2 = compare_xy(p, b);
+  return s1 == Sign::Zero || s2 == Sign::Zero || s1 == s2;
+}
+
+bool in_segment_interior(const RatPoint& p, const RatPoint& a, const RatPoint& b) {
+  if (orientation(a, b, p) != Sign::Zero) return false;
+  Sign s1 = compare_xy(a, p), s2 = compare_xy(p, b);
+  return s1 != Sign::Zero && s1 == s2;
+}
+
+mpq_class cross(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+}  // namespace msum

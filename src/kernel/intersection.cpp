@@ -9,11 +9,12 @@ namespace msum {
 
 namespace {
 
-using i128 = __int128;
+__extension__ typedef __int128 i128;
+__extension__ typedef unsigned __int128 u128;
 
 mpz_class to_mpz(i128 v) {
   bool neg = v < 0;
-  unsigned __int128 m = neg ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+  u128 m = neg ? -static_cast<u128>(v) : static_cast<u128>(v);
   std::uint64_t words[2] = {static_cast<std::uint64_t>(m), static_cast<std::uint64_t>(m >> 64)};
   mpz_class z;
   mpz_import(z.get_mpz_t(), 2, -1, sizeof(std::uint64_t), 0, 0, words);

@@ -12,7 +12,8 @@ namespace msum {
 
 namespace {
 
-using i128 = __int128;
+__extension__ typedef __int128 i128;
+__extension__ typedef unsigned __int128 u128;
 
 // Unit roundoff u = 2^-53. Inputs carry relative error <= 2u (mpq_get_d truncates).
 // orientation: det = (bx-ax)(cy-ay) - (by-ay)(cx-ax). With S = |ax|+|bx| etc., each difference

@@ -28,6 +28,7 @@ class Arrangement {
     std::uint32_t origin;  ///< vertex index
     std::uint32_t twin;
     std::uint32_t next;    ///< next halfedge around the face on the left
+    std::int32_t weight;   ///< coverage on the left minus coverage on the right
     std::int32_t coverage; ///< coverage of the face on the left
   };
 
@@ -36,6 +37,10 @@ class Arrangement {
   std::uint32_t target(std::uint32_t h) const { return halfedges_[halfedges_[h].twin].origin; }
   std::size_t edge_count() const { return halfedges_.size() / 2; }
   std::size_t bounded_face_count() const { return bounded_faces_; }
+  std::size_t component_count() const { return components_; }
+  /// Candidate pairs whose bounding boxes overlapped, and proper crossings constructed.
+  std::size_t candidate_pairs() const { return candidate_pairs_; }
+  std::size_t crossings() const { return crossings_; }
 
   /// Boundary rings of the region with coverage > 0, interior on the left: counter-clockwise
   /// outer rings and clockwise holes, split at vertices where the region pinches.
@@ -45,6 +50,11 @@ class Arrangement {
   std::vector<RatPoint> vertices_;
   std::vector<Halfedge> halfedges_;
   std::size_t bounded_faces_ = 0;
+  std::size_t components_ = 0;
+  std::size_t candidate_pairs_ = 0;
+  std::size_t crossings_ = 0;
+  // Outgoing halfedges of vertex v, counter-clockwise: out_[first_[v] .. first_[v + 1]).
+  std::vector<std::uint32_t> first_, out_, position_;
 };
 
 }  // namespace msum

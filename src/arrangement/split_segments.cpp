@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: Apache-2.0
+// Cuts weighted segments at all mutual intersections (paper Section 2, arrangement algorithm).
+//
+// Steps: (1) orient every segment from its lexicographically smaller endpoint and keep its
+// endpoints in a point pool; (2) sweep the segments in order of the left end of their bounding
+// box and test each pair whose boxes overlap exactly, recording on each segment the points that
+// split it: endpoints of the other segment (T-junctions, overlaps) without any construction,
+// and a constructed point only for a proper crossing; (3) sort the pool lexicographically and
+// merge equal points into vertices, so vertex indices follow the lexicographic order; (4) cut
+// each segment at its sorted split vertices and merge equal edges, summing their weights.
+// Time O(n log n + B + I log I) for n segments, B overlapping box pairs, I intersections.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "arrangement/split_segments.hpp"
+#include "msum/error.hpp"
+
+namespace msum::detail {
+
+namespace {
+
+struct Seg {
+  std::uint32_t a, b;  // pool indices, a < b lexicographically
+  std::int32_t w;
+  double xlo, xhi, ylo, yhi;  // enclosing box (each double bound moved one ulp outward)
+};
+
+double down(double v) { return std::nextafter(v, -INFINITY); }
+double up(double v) { return std::nextafter(v, INFINITY); }
+
+}  // namespace
+
+SplitResult split_segments(const std::vector<WeightedSegment>& input) {
+  SplitResult out;
+  std::vector<RatPoint> pool;
+  pool.reserve(2 * input.size());
+  std::vector<Seg> segs;
+  segs.reserve(input.size());
+  for (const WeightedSegment& s : input) {
+    if (s.weight == 0) continue;
+    Sign order = compare_xy(s.source, s.target);
+    if (order == Sign::Zero) continue;
+    bool forward = order == Sign::Negative;
+    const RatPoint& lo = forward ? s.source : s.target;
+    const RatPoint& hi = forward ? s.target : s.source;
+    Seg g;
+    g.a = static_cast<std::uint32_t>(pool.size());
+    pool.push_back(lo);
+    g.b = static_cast<std::uint32_t>(pool.size());
+    pool.push_back(hi);
+    g.w = forward ? s.weight : -s.weight;
+    g.xlo = down(std::min(lo.fx(), hi.fx()));
+    g.xhi = up(std::max(lo.fx(), hi.fx()));
+    g.ylo = down(std::min(lo.fy(), hi.fy()));
+    g.yhi = up(std::max(lo.fy(), hi.fy()));
+    segs.push_back(g);
+  }
+
+  // (segment, pool index) of every split point found on a segment's interior or ends.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> splits;
+  std::vector<std::uint32_t> order(segs.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return segs[i].xlo < segs[j].xlo; });
+
+  for (std::size_t oi = 0; oi < order.size(); ++oi) {
+    const std::uint32_t i = order[oi];
+    const Seg& si = segs[i];
+    for (std::size_t oj = oi + 1; oj < order.size(); ++oj) {
+      const std::uint32_t j = order[oj];
+      const Seg& sj = segs[j];
+      if (sj.xlo > si.xhi) break;
+      if (sj.ylo > si.yhi || sj.yhi < si.ylo) continue;
+      ++out.candidate_pairs;
+      const RatPoint &a = pool[si.a], &b = pool[si.b], &c = pool[sj.a], &d = pool[sj.b];
+      const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+      if (o1 != Sign::Zero && o1 == o2) continue;
+      const Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+      if (o3 != Sign::Zero && o3 == o4) continue;
+      if (o1 == Sign::Zero && o2 == Sign::Zero) {
+        // Collinear: each segment is cut by the other's endpoints that lie inside it.
+        if (compare_xy(c, b) == Sign::Positive || compare_xy(a, d) == Sign::Positive) continue;
+        if (compare_xy(a, c) == Sign::Negative && compare_xy(c, b) == Sign::Negative) splits.emplace_back(i, sj.a);
+        if (compare_xy(a, d) == Sign::Negative && compare_xy(d, b) == Sign::Negative) splits.emplace_back(i, sj.b);
+        if (compare_xy(c, a) == Sign::Negative && compare_xy(a, d) == Sign::Negative) splits.emplace_back(j, si.a);
+        if (compare_xy(c, b) == Sign::Negative && compare_xy(b, d) == Sign::Negative) splits.emplace_back(j, si.b);
+        continue;
+      }
+      if (o1 == Sign::Zero || o2 == Sign::Zero || o3 == Sign::Zero || o4 == Sign::Zero) {
+        // They meet at an endpoint of one of them (shared endpoint or T-junction).
+        if (o1 == Sign::Zero) splits.emplace_back(i, sj.a);
+        if (o2 == Sign::Zero) splits.emplace_back(i, sj.b);
+        if (o3 == Sign::Zero) splits.emplace_back(j, si.a);
+        if (o4 == Sign::Zero) splits.emplace_back(j, si.b);
+        continue;
+      }
+      ++out.crossings;
+      const auto p = static_cast<std::uint32_t>(pool.size());
+      pool.push_back(line_intersection(a, b, c, d));
+      splits.emplace_back(i, p);
+      splits.emplace_back(j, p);
+    }
+  }
+
+  // Merge equal points: vertex ids in lexicographic order.
+  std::vector<std::uint32_t> by_xy(pool.size());
+  std::iota(by_xy.begin(), by_xy.end(), 0u);
+  std::sort(by_xy.begin(), by_xy.end(),
+            [&](std::uint32_t i, std::uint32_t j) { return compare_xy(pool[i], pool[j]) == Sign::Negative; });
+  std::vector<std::uint32_t> vertex_of(pool.size());
+  for (std::size_t k = 0; k < by_xy.size(); ++k) {
+    if (k == 0 || compare_xy(pool[by_xy[k - 1]], pool[by_xy[k]]) != Sign::Zero) {
+      out.vertices.push_back(std::move(pool[by_xy[k]]));
+    }
+    vertex_of[by_xy[k]] = static_cast<std::uint32_t>(out.vertices.size() - 1);
+  }
+
+  // Cut each segment at its split vertices (ascending ids = along the segment).
+  for (auto& s : splits) s.second = vertex_of[s.second];
+  std::sort(splits.begin(), splits.end());
+  std::vector<std::pair<std::uint64_t, std::int32_t>> pieces;
+  pieces.reserve(segs.size() + splits.size());
+  std::vector<std::uint32_t> cut;
+  std::size_t k = 0;
+  for (std::uint32_t i = 0; i < segs.size(); ++i) {
+    cut.clear();
+    cut.push_back(vertex_of[segs[i].a]);
+    while (k < splits.size() && splits[k].first == i) cut.push_back(splits[k++].second);
+    cut.push_back(vertex_of[segs[i].b]);
+    std::sort(cut.begin(), cut.end());
+    cut.erase(std::unique(cut.begin(), cut.end()), cut.end());
+    MSUM_CHECK(cut.front() == vertex_of[segs[i].a] && cut.back() == vertex_of[segs[i].b]);
+    for (std::size_t t = 0; t + 1 < cut.size(); ++t) {
+      pieces.emplace_back((static_cast<std::uint64_t>(cut[t]) << 32) | cut[t + 1], segs[i].w);
+    }
+  }
+  std::sort(pieces.begin(), pieces.end());
+  for (std::size_t t = 0; t < pieces.size();) {
+    std::uint64_t key = pieces[t].first;
+    std::int32_t w = 0;
+    for (; t < pieces.size() && pieces[t].first == key; ++t) w += pieces[t].second;
+    if (w != 0) out.edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), w});
+  }
+  return out;
+}
+
+}  // namespace msum::detail

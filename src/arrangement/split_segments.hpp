@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: Apache-2.0
+// Private: cut weighted segments at all their mutual intersections into weighted edges.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "msum/arrangement.hpp"
+
+namespace msum::detail {
+
+/// An edge of the arrangement between vertices u < v (lexicographic order, which is also the
+/// order of vertex indices); weight is coverage(left of u->v) - coverage(right).
+struct SplitEdge {
+  std::uint32_t u, v;
+  std::int32_t weight;
+};
+
+struct SplitResult {
+  std::vector<RatPoint> vertices;  ///< sorted lexicographically, distinct
+  std::vector<SplitEdge> edges;    ///< sorted by (u, v), distinct, non-zero weight
+  std::size_t candidate_pairs = 0;
+  std::size_t crossings = 0;
+};
+
+/// Finds every intersection among the segments (bounding-box sweep over x, then exact tests),
+/// splits the segments there, merges overlapping pieces by summing weights, and drops pieces
+/// whose weights cancel.
+SplitResult split_segments(const std::vector<WeightedSegment>& segments);
+
+}  // namespace msum::detail

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: Apache-2.0
+// The decomposition pipeline (paper Section 2): decompose, sum every pair of pieces, take the union.
+#include <chrono>
+
+#include "msum/sum.hpp"
+
+namespace msum {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options) {
+  if (options.method == SumMethod::ReducedConvolution || options.method == SumMethod::FullConvolution) {
+    return Error{ErrorCode::Unsupported, "the convolution methods are not implemented yet; use --method decomposition"};
+  }
+  if (options.union_method != UnionMethod::Arrangement) {
+    return Error{ErrorCode::Unsupported,
+                 "only the arrangement union is implemented yet; use --union arrangement"};
+  }
+  SumResult result;
+  SumStats& stats = result.stats;
+  const PredicateCounters before = predicate_counters();
+
+  auto t0 = std::chrono::steady_clock::now();
+  Result<Decomposition> dp = decompose(p, options.decomposition_p);
+  if (!dp) return dp.error();
+  Result<Decomposition> dq = decompose(q, options.decomposition_q);
+  if (!dq) return dq.error();
+  stats.ms_decompose = ms_since(t0);
+  const std::vector<ConvexPiece>& pp = dp.value().pieces;
+  const std::vector<ConvexPiece>& pq = dq.value().pieces;
+  stats.pieces_p = pp.size();
+  stats.pieces_q = pq.size();
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<ConvexPiece> sums;
+  sums.reserve(pp.size() * pq.size());
+  for (const ConvexPiece& a : pp) {
+    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));
+  }
+  stats.convex_sums = sums.size();
+  stats.ms_convex_sums = ms_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);
+  stats.ms_union = ms_since(t0);
+
+  for (const RatPolygonWithHoles& poly : result.polygons) {
+    stats.output_vertices += poly.outer.size();
+    for (const RatRing& h : poly.holes) stats.output_vertices += h.size();
+    stats.holes += poly.holes.size();
+  }
+  const PredicateCounters& after = predicate_counters();
+  stats.predicates_filtered = after.filtered - before.filtered;
+  stats.predicates_exact = after.exact - before.exact;
+  stats.constructions = after.constructions - before.constructions;
+  if (options.keep_details) {
+    result.pieces_p = pp;
+    result.pieces_q = pq;
+  }
+  return result;
+}
+
+}  // namespace msum

@@ -50,6 +50,8 @@ msum_module(decompose DEPS msum_polygon)
 msum_module(arrangement DEPS msum_kernel)
 msum_module(sum DEPS msum_decompose msum_arrangement)
 msum_module(io DEPS msum_sum)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(msum_io PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(msum INTERFACE)
 target_link_libraries(msum INTERFACE msum_io msum_sum msum_decompose msum_arrangement msum_polygon msum_kernel)

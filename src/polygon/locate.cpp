@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: Apache-2.0
+// Exact point location (inside, boundary, outside) in rings and polygons with holes.
+//
+// Crossing number with the half-open rule (an edge counts when exactly one end lies strictly
+// above the query's horizontal line); a point on an edge is Boundary. Grid queries use grid
+// orientations (__int128); rational queries use the kernel's filtered predicates. O(n).
+#include <optional>
+
+#include "polygon/ring_geometry_internal.hpp"
+
+namespace msum {
+
+namespace {
+
+// The grid point of an integer query within the exact range, if it is one.
+std::optional<Point> as_grid_point(const RatPoint& p) {
+  if (!p.is_small()) return std::nullopt;
+  if (!in_exact_range(p.ix()) || !in_exact_range(p.iy())) return std::nullopt;
+  return Point{p.ix(), p.iy()};
+}
+
+Location locate_in(const Polygon& ring, const RatPoint& p, const std::optional<Point>& grid) {
+  if (grid) return detail::locate_point(ring.vertices(), *grid);
+  return locate(to_rat_ring(ring.vertices()), p);
+}
+
+}  // namespace
+
+Location locate(const RatRing& ring, const RatPoint& p) {
+  bool inside = false;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const RatPoint& a = ring[i];
+    const RatPoint& b = ring[(i + 1) % n];
+    if (a == b) {  // not in a valid ring; tolerated so that the answer stays defined
+      if (a == p) return Location::Boundary;
+      continue;
+    }
+    if (on_segment(p, a, b)) return Location::Boundary;
+    bool a_above = compare_y(a, p) == Sign::Positive, b_above = compare_y(b, p) == Sign::Positive;
+    if (a_above == b_above) continue;
+    Sign o = orientation(a, b, p);
+    if (b_above ? o == Sign::Positive : o == Sign::Negative) inside = !inside;
+  }
+  return inside ? Location::Inside : Location::Outside;
+}
+
+Location locate(const PolygonWithHoles& polygon, const RatPoint& p) {
+  std::optional<Point> grid = as_grid_point(p);
+  Location outer = locate_in(polygon.outer(), p, grid);
+  if (outer != Location::Inside) return outer;
+  for (const Polygon& hole : polygon.holes()) {
+    switch (locate_in(hole, p, grid)) {
+      case Location::Inside: return Location::Outside;
+      case Location::Boundary: return Location::Boundary;
+      case Location::Outside: break;
+    }
+  }
+  return Location::Inside;
+}
+
+}  // namespace msum

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: Apache-2.0
+// Polygon value types: signed area, convexity, reversal, vertex counts, conversion to rationals.
+#include <algorithm>
+
+#include "msum/polygon.hpp"
+
+namespace msum {
+
+namespace {
+
+__extension__ typedef __int128 i128;
+
+// Coordinates below 2^31 in magnitude (the exact range, with a little room).
+bool all_small(const Ring& ring) {
+  constexpr Coord kLimit = Coord{1} << 31;
+  return std::all_of(ring.begin(), ring.end(),
+                     [](const Point& p) { return p.x > -kLimit && p.x < kLimit && p.y > -kLimit && p.y < kLimit; });
+}
+
+mpz_class to_mpz(i128 v) {
+  bool negative = v < 0;
+  __extension__ unsigned __int128 m = negative ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+  mpz_class hi(static_cast<unsigned long>(m >> 64));
+  mpz_class out = (hi << 64) + mpz_class(static_cast<unsigned long>(m & 0xffffffffffffffffULL));
+  return negative ? mpz_class(-out) : out;
+}
+
+}  // namespace
+
+mpq_class twice_signed_area(const Ring& ring) {
+  const std::size_t n = ring.size();
+  if (n < 3) return 0;
+  const Point& o = ring[0];
+  if (all_small(ring)) {
+    // Shoelace about vertex 0: differences < 2^32, each cross product < 2^65, and a sum of
+    // n < 2^60 of them stays below 2^125.
+    i128 sum = 0;
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      Point u = ring[i] - o, v = ring[i + 1] - o;
+      sum += static_cast<i128>(u.x) * v.y - static_cast<i128>(u.y) * v.x;
+    }
+    return mpq_class(to_mpz(sum));
+  }
+  mpz_class sum = 0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    mpz_class ux = mpz_class(ring[i].x) - o.x, uy = mpz_class(ring[i].y) - o.y;
+    mpz_class vx = mpz_class(ring[i + 1].x) - o.x, vy = mpz_class(ring[i + 1].y) - o.y;
+    sum += ux * vy - uy * vx;
+  }
+  return mpq_class(sum);
+}
+
+mpq_class twice_signed_area(const RatRing& ring) {
+  const std::size_t n = ring.size();
+  mpq_class sum = 0;
+  for (std::size_t i = 1; i + 1 < n; ++i) sum += cross(ring[0], ring[i], ring[i + 1]);
+  return sum;
+}
+
+mpq_class Polygon::area() const {
+  mpq_class a = twice_signed_area(vertices_) / 2;
+  return abs(a);
+}
+
+bool Polygon::is_convex() const {
+  const std::size_t n = vertices_.size();
+  Sign turn = is_counter_clockwise() ? Sign::Negative : Sign::Positive;  // the forbidden turn
+  for (std::size_t i = 0; i < n; ++i) {
+    if (orientation(vertices_[(i + n - 1) % n], vertices_[i], vertices_[(i + 1) % n]) == turn) return false;
+  }
+  return true;
+}
+
+Polygon Polygon::reversed() const {
+  Ring r(vertices_.rbegin(), vertices_.rend());
+  if (!r.empty()) std::rotate(r.begin(), r.end() - 1, r.end());  // keep vertex 0 first
+  return Polygon(std::move(r));
+}
+
+bool Polygon::is_counter_clockwise() const { return sgn(twice_signed_area(vertices_)) > 0; }
+
+mpq_class PolygonWithHoles::area() const {
+  mpq_class a = outer_.area();
+  for (const Polygon& h : holes_) a -= h.area();
+  return a;
+}
+
+std::size_t PolygonWithHoles::vertex_count() const {
+  std::size_t n = outer_.size();
+  for (const Polygon& h : holes_) n += h.size();
+  return n;
+}
+
+std::size_t PolygonSet::vertex_count() const {
+  std::size_t n = 0;
+  for (const PolygonWithHoles& p : polygons_) n += p.vertex_count();
+  return n;
+}
+
+RatRing to_rat_ring(const Ring& ring) { return RatRing(ring.begin(), ring.end()); }
+
+RatPolygonWithHoles to_rat(const PolygonWithHoles& polygon) {
+  RatPolygonWithHoles out;
+  out.outer = to_rat_ring(polygon.outer().vertices());
+  out.holes.reserve(polygon.holes().size());
+  for (const Polygon& h : polygon.holes()) out.holes.push_back(to_rat_ring(h.vertices()));
+  return out;
+}
+
+mpq_class area(const std::vector<RatPolygonWithHoles>& polygons) {
+  mpq_class total = 0;
+  for (const RatPolygonWithHoles& p : polygons) {
+    total += abs(twice_signed_area(p.outer));
+    for (const RatRing& h : p.holes) total -= abs(twice_signed_area(h));
+  }
+  return total / 2;
+}
+
+}  // namespace msum

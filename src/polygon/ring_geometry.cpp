@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: Apache-2.0
+// Exact grid-segment meeting, ray membership and crossing-number point location on grid rings.
+#include "polygon/ring_geometry_internal.hpp"
+
+namespace msum::detail {
+
+namespace {
+
+// Position of p along the line of the non-degenerate segment [a, b]: x when the segment is not
+// vertical, else y. Only used for points collinear with a and b.
+Coord along(const Point& a, const Point& b, const Point& p) { return a.x != b.x ? p.x : p.y; }
+
+}  // namespace
+
+MeetResult meet(const Point& a, const Point& b, const Point& c, const Point& d) {
+  Sign o1 = orientation(a, b, c);
+  Sign o2 = orientation(a, b, d);
+  Sign o3 = orientation(c, d, a);
+  Sign o4 = orientation(c, d, b);
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    // Collinear: compare the parameter intervals along the common line.
+    Coord a0 = along(a, b, a), a1 = along(a, b, b);
+    Coord c0 = along(a, b, c), c1 = along(a, b, d);
+    if (a0 > a1) std::swap(a0, a1);
+    if (c0 > c1) std::swap(c0, c1);
+    Coord lo = std::max(a0, c0), hi = std::min(a1, c1);
+    if (lo > hi) return {};
+    if (lo < hi) return {Meet::Overlap, {}};
+    // A single common point: the endpoint at parameter lo.
+    for (const Point* p : {&a, &b, &c, &d}) {
+      if (along(a, b, *p) == lo) return {Meet::Touch, *p};
+    }
+    return {};  // unreachable: lo is the parameter of one of the four endpoints
+  }
+  if (static_cast<int>(o1) * static_cast<int>(o2) > 0) return {};
+  if (static_cast<int>(o3) * static_cast<int>(o4) > 0) return {};
+  // The segments share exactly one point.
+  if (o1 == Sign::Zero) return {Meet::Touch, c};
+  if (o2 == Sign::Zero) return {Meet::Touch, d};
+  if (o3 == Sign::Zero) return {Meet::Touch, a};
+  if (o4 == Sign::Zero) return {Meet::Touch, b};
+  return {Meet::Cross, {}};
+}
+
+bool on_ray(const Point& p, const Point& r, const Point& q) {
+  if (orientation(p, r, q) != Sign::Zero) return false;
+  auto same = [](Coord u, Coord v) { return (u > 0) == (v > 0) && (u < 0) == (v < 0); };
+  return same(q.x - p.x, r.x - p.x) && same(q.y - p.y, r.y - p.y);
+}
+
+Location locate_point(const Ring& ring, const Point& p) {
+  bool inside = false;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = ring[i];
+    const Point& b = ring[(i + 1) % n];
+    Sign o = orientation(a, b, p);
+    if (o == Sign::Zero && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+        std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y)) {
+      return Location::Boundary;
+    }
+    // Half-open rule: an edge counts when it straddles the horizontal line y = p.y with one end
+    // strictly above, and crosses it to the right of p.
+    bool a_above = a.y > p.y, b_above = b.y > p.y;
+    if (a_above == b_above) continue;
+    if (b_above ? o == Sign::Positive : o == Sign::Negative) inside = !inside;
+  }
+  return inside ? Location::Inside : Location::Outside;
+}
+
+std::string point_text(const Point& p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
+
+std::string edge_text(std::size_t i, std::size_t n) { return std::to_string(i) + "-" + std::to_string((i + 1) % n); }
+
+}  // namespace msum::detail

@@ -11,6 +11,7 @@
 // "mark each face covered" step of the paper's arrangement algorithm (Section 2).
 #include <algorithm>
 #include <numeric>
+#include <unordered_map>
 
 #include "arrangement/split_segments.hpp"
 #include "msum/arrangement.hpp"
@@ -162,6 +163,33 @@ Arrangement::Arrangement(const std::vector<WeightedSegment>& segments) {
   position_ = std::move(position);
 }
 
+namespace {
+
+// A face's boundary walk visits a vertex twice where the face touches itself (a hole touching
+// the outer boundary, two holes touching). Cuts such a walk into simple rings: each loop between
+// two visits of one vertex becomes a ring of its own.
+void split_at_repeated_vertices(const std::vector<std::uint32_t>& walk,
+                                std::vector<std::vector<std::uint32_t>>& rings) {
+  std::vector<std::uint32_t> stack;
+  std::unordered_map<std::uint32_t, std::size_t> at;
+  for (std::uint32_t v : walk) {
+    auto it = at.find(v);
+    if (it == at.end()) {
+      at.emplace(v, stack.size());
+      stack.push_back(v);
+      continue;
+    }
+    const std::size_t k = it->second;
+    std::vector<std::uint32_t> loop(stack.begin() + static_cast<std::ptrdiff_t>(k), stack.end());
+    for (std::size_t i = k + 1; i < stack.size(); ++i) at.erase(stack[i]);
+    stack.resize(k + 1);
+    rings.push_back(std::move(loop));
+  }
+  rings.push_back(std::move(stack));
+}
+
+}  // namespace
+
 std::vector<std::vector<std::uint32_t>> Arrangement::boundary_cycles() const {
   auto is_boundary = [&](std::uint32_t h) {
     return halfedges_[h].coverage > 0 && halfedges_[halfedges_[h].twin].coverage == 0;
@@ -186,7 +214,7 @@ std::vector<std::vector<std::uint32_t>> Arrangement::boundary_cycles() const {
       } while (!is_boundary(g));
       h = g;
     } while (h != h0);
-    cycles.push_back(std::move(ring));
+    split_at_repeated_vertices(ring, cycles);
   }
   return cycles;
 }

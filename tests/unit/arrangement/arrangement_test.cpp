@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: Apache-2.0
+// Arrangement: splitting, merging of overlaps, coverage counts and boundary cycles on degenerate cases.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "msum/arrangement.hpp"
+
+namespace msum {
+namespace {
+
+using Rect = std::vector<Point>;
+
+void add_ring(std::vector<WeightedSegment>& s, const std::vector<Point>& ring, int weight = 1) {
+  for (std::size_t i = 0; i < ring.size(); ++i) s.push_back({ring[i], ring[(i + 1) % ring.size()], weight});
+}
+
+std::vector<Point> rect(Coord x0, Coord y0, Coord x1, Coord y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+// Boundary cycles as sorted lists of their vertex coordinates, for order-free comparison.
+std::vector<std::vector<std::string>> cycles_of(const Arrangement& a) {
+  std::vector<std::vector<std::string>> out;
+  for (const auto& c : a.boundary_cycles()) {
+    std::vector<std::string> r;
+    for (auto v : c) r.push_back(a.vertices()[v].to_string());
+    std::sort(r.begin(), r.end());
+    out.push_back(r);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Arrangement, TwoOverlappingSquaresGiveOneOctagonalBoundary) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, rect(0, 0, 2, 2));
+  add_ring(s, rect(1, 1, 3, 3));
+  Arrangement a(s);
+  auto cycles = a.boundary_cycles();
+  ASSERT_EQ(cycles.size(), 1u);
+  EXPECT_EQ(cycles[0].size(), 8u);  // 6 corners plus the two crossings (1/2 of each is a corner)
+  EXPECT_EQ(a.crossings(), 2u);
+  // Faces: the two lens parts and the overlap, plus coverage 2 in the overlap.
+  std::int32_t max_cover = 0;
+  for (const auto& h : a.halfedges()) max_cover = std::max(max_cover, h.coverage);
+  EXPECT_EQ(max_cover, 2);
+}
+
+TEST(Arrangement, SharedEdgeWithOppositeWeightsCancels) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, rect(0, 0, 1, 1));
+  add_ring(s, rect(1, 0, 2, 1));
+  Arrangement a(s);
+  EXPECT_EQ(a.edge_count(), 6u);  // the shared edge 1,0-1,1 cancels
+  auto cycles = a.boundary_cycles();
+  ASSERT_EQ(cycles.size(), 1u);
+  EXPECT_EQ(cycles[0].size(), 6u);
+}
+
+TEST(Arrangement, CollinearOverlapPartialIsSplitAndSummed) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, rect(0, 0, 4, 2));
+  add_ring(s, rect(1, 0, 3, 1));  // shares part of the bottom edge, same direction
+  Arrangement a(s);
+  std::int32_t max_weight = 0;
+  for (const auto& h : a.halfedges()) max_weight = std::max(max_weight, h.weight);
+  EXPECT_EQ(max_weight, 2);  // the common part of the bottom edge
+  ASSERT_EQ(a.boundary_cycles().size(), 1u);
+}
+
+TEST(Arrangement, SquaresTouchingAtACornerGiveTwoCycles) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, rect(0, 0, 1, 1));
+  add_ring(s, rect(1, 1, 2, 2));
+  Arrangement a(s);
+  auto c = cycles_of(a);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].size(), 4u);
+  EXPECT_EQ(c[1].size(), 4u);
+}
+
+TEST(Arrangement, FrameOfFourRectanglesHasOuterAndHole) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, rect(0, 0, 3, 1));
+  add_ring(s, rect(0, 2, 3, 3));
+  add_ring(s, rect(0, 0, 1, 3));
+  add_ring(s, rect(2, 0, 3, 3));
+  Arrangement a(s);
+  auto cycles = a.boundary_cycles();
+  ASSERT_EQ(cycles.size(), 2u);
+}
+
+TEST(Arrangement, NestedComponentInsideCoveredFaceAddsNoBoundary) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, rect(0, 0, 10, 10));
+  add_ring(s, rect(3, 3, 5, 5));  // strictly inside, touching nothing
+  Arrangement a(s);
+  EXPECT_EQ(a.component_count(), 2u);
+  auto cycles = a.boundary_cycles();
+  ASSERT_EQ(cycles.size(), 1u);
+  for (const auto& h : a.halfedges()) EXPECT_GE(h.coverage, 0);
+}
+
+TEST(Arrangement, IslandInsideAHoleIsItsOwnOuterRing) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, rect(0, 0, 9, 1));
+  add_ring(s, rect(0, 8, 9, 9));
+  add_ring(s, rect(0, 0, 1, 9));
+  add_ring(s, rect(8, 0, 9, 9));
+  add_ring(s, rect(4, 4, 5, 5));  // island in the hole
+  Arrangement a(s);
+  EXPECT_EQ(a.component_count(), 2u);
+  EXPECT_EQ(a.boundary_cycles().size(), 3u);
+}
+
+TEST(Arrangement, HoleTouchingOuterBoundaryAtAVertexIsSplitThere) {
+  // Two triangles overlapping a rectangle, so the uncovered pocket touches the outside at (2,0).
+  std::vector<WeightedSegment> s;
+  add_ring(s, {{0, 0}, {2, 0}, {1, 2}});
+  add_ring(s, {{2, 0}, {4, 0}, {3, 2}});
+  add_ring(s, rect(0, 1, 4, 3));
+  Arrangement a(s);
+  // Covered region: the outer ring and a hole (2,0 5/2,1 3/2,1) that touches it at (2,0).
+  auto c = cycles_of(a);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[1], (std::vector<std::string>{"2 0", "3/2 1", "5/2 1"}));
+  EXPECT_EQ(c[0].size(), 9u);  // with the collinear vertices the arrangement keeps
+}
+
+TEST(Arrangement, PiecesTouchingOnlyAtPointsStayApartAroundAPocket) {
+  // Each triangle touches the rectangle at one point: three outer rings, no hole.
+  std::vector<WeightedSegment> s;
+  add_ring(s, {{0, 0}, {2, 0}, {1, 2}});
+  add_ring(s, {{2, 0}, {4, 0}, {3, 2}});
+  add_ring(s, rect(0, 2, 4, 3));
+  Arrangement a(s);
+  auto c = cycles_of(a);
+  ASSERT_EQ(c.size(), 3u);
+}
+
+TEST(Arrangement, ThreeSegmentsThroughOnePointMakeOneVertex) {
+  std::vector<WeightedSegment> s;
+  // Three triangles with a common apex region: their edges cross at (0,0).
+  add_ring(s, {{-2, -2}, {2, 2}, {-2, 2}});
+  add_ring(s, {{2, -2}, {-2, 2}, {-3, -1}});
+  add_ring(s, {{0, -3}, {1, 3}, {-1, 3}});
+  Arrangement a(s);
+  std::size_t at_origin = 0;
+  for (const auto& v : a.vertices()) at_origin += v == RatPoint(Point{0, 0});
+  EXPECT_EQ(at_origin, 1u);
+  EXPECT_EQ(a.boundary_cycles().size(), 1u);
+}
+
+TEST(Arrangement, RationalCrossingIsExact) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, {{0, 0}, {3, 0}, {0, 1}});
+  add_ring(s, {{1, 0}, {2, 0}, {2, 2}});
+  Arrangement a(s);
+  bool found = false;
+  for (const auto& v : a.vertices()) found |= v == RatPoint(mpq_class(9, 7), mpq_class(4, 7));
+  EXPECT_TRUE(found) << "the crossing of (3,0)-(0,1) with (2,2)-(1,0) is (9/7, 4/7)";
+  found = false;
+  for (const auto& v : a.vertices()) found |= v == RatPoint(mpq_class(2), mpq_class(1, 3));
+  EXPECT_TRUE(found) << "the crossing of (3,0)-(0,1) with (2,0)-(2,2) is (2, 1/3)";
+}
+
+TEST(Arrangement, EmptyInputHasNoCycles) {
+  Arrangement a({});
+  EXPECT_TRUE(a.boundary_cycles().empty());
+  EXPECT_EQ(a.edge_count(), 0u);
+}
+
+}  // namespace
+}  // namespace msum

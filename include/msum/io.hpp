@@ -75,6 +75,15 @@ std::string write_geojson(const std::vector<RatPolygonWithHoles>& polygons);   /
 std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const SumStats* stats = nullptr);
 /// Piece count, then each convex piece as a ring, exactly (msum decompose --format dat).
 std::string write_pieces_dat(const std::vector<ConvexPiece>& pieces);
+/// Exact JSON of decomposition pieces: {"pieces":[[["x","y"],...],...], "metrics":{...}}.
+std::string write_pieces_json(const std::vector<ConvexPiece>& pieces, const DecompositionMetrics* metrics = nullptr);
+
+/// A rational as exact text: "7", "-7/2" (lowest terms; integers without a denominator).
+std::string to_exact_string(const mpq_class& value);
+/// A rational as the shortest decimal that reads back as the same double (for viewing formats).
+std::string to_double_string(const mpq_class& value);
+/// A double the same way (std::to_chars shortest round trip), e.g. "0.1", "1e+20".
+std::string to_double_string(double value);
 
 /// What an SVG picture shows; empty parts are left out.
 struct SvgScene {

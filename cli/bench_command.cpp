@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: Apache-2.0
+// `msum bench A B`: times the sum (parsing excluded) and prints one JSON line of measurements.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "inputs.hpp"
+#include "method_options.hpp"
+#include "stopwatch.hpp"
+
+namespace msum::cli {
+
+namespace {
+
+struct BenchArgs {
+  std::string a, b;
+  MethodOptions method;
+  InputOptions input;
+  int repeat = 5;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, const Inputs& in,
+                                    const std::vector<double>& ms, const SumResult& r) {
+  const SumStats& s = r.stats;
+  std::vector<RatPolygonWithHoles> sum = unscale(r.polygons, in.grid.scale_exponent);
+  nlohmann::ordered_json j;
+  j["inputs"] = {args.a, args.b};
+  j["method"] = to_string(o.method);
+  j["decomposition_p"] = msum::to_string(o.decomposition_p.method);
+  j["decomposition_q"] = msum::to_string(o.decomposition_q.method);
+  j["union"] = to_string(o.union_method);
+  j["repeat"] = ms.size();
+  j["ms_median"] = median(ms);
+  j["ms_min"] = *std::min_element(ms.begin(), ms.end());
+  j["ms_max"] = *std::max_element(ms.begin(), ms.end());
+  j["ms_read"] = in.ms_read;
+  j["ms_decompose"] = s.ms_decompose;
+  j["ms_convex_sums"] = s.ms_convex_sums;
+  j["ms_union"] = s.ms_union;
+  j["scale"] = in.grid.scale_exponent;
+  j["input_vertices_p"] = in.sets[0].vertex_count();
+  j["input_vertices_q"] = in.sets[1].vertex_count();
+  j["pieces_p"] = s.pieces_p;
+  j["pieces_q"] = s.pieces_q;
+  j["convex_sums"] = s.convex_sums;
+  j["input_segments"] = s.input_segments;
+  j["arrangement_vertices"] = s.arrangement_vertices;
+  j["arrangement_edges"] = s.arrangement_edges;
+  j["arrangement_faces"] = s.arrangement_faces;
+  j["output_polygons"] = sum.size();
+  j["output_vertices"] = s.output_vertices;
+  j["holes"] = s.holes;
+  j["area"] = to_exact_string(area(sum));
+  j["predicates_filtered"] = s.predicates_filtered;
+  j["predicates_exact"] = s.predicates_exact;
+  j["constructions"] = s.constructions;
+  return j;
+}
+
+int run_bench(const BenchArgs& args) {
+  auto options = to_sum_options(args.method);
+  if (!options) return report(options.error());
+  auto inputs = load_inputs({args.a, args.b}, args.input);
+  if (!inputs) return report(inputs.error());
+  const Inputs& in = inputs.value();
+  if (args.input.snap) report_snapping(in);
+
+  std::vector<double> ms;
+  std::optional<SumResult> last;
+  for (int i = 0; i < args.repeat; ++i) {
+    Stopwatch clock;
+    auto result = minkowski_sum(in.sets[0], in.sets[1], options.value());
+    ms.push_back(clock.milliseconds());
+    if (!result) return report(result.error());
+    last = std::move(result).value();
+  }
+  std::cout << measurements(args, options.value(), in, ms, *last).dump() << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time A + B and print one JSON line of measurements");
+  cmd->footer(
+      "ms_median and ms_min time the computation alone (parsing excluded, decomposition included);\n"
+      "area is exact (p/q) in input units.\n"
+      "Example: msum bench tests/data/cgal/bench/comb.dat:1 tests/data/cgal/bench/comb.dat:2 --repeat 9");
+  cmd->add_option("A", args->a, "First polygon file (P)")->required();
+  cmd->add_option("B", args->b, "Second polygon file (Q)")->required();
+  add_method_options(*cmd, args->method);
+  cmd->add_option("--repeat", args->repeat, "How many times to compute the sum")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  add_input_options(*cmd, args->input);
+  return {cmd, [args] { return run_bench(*args); }};
+}
+
+}  // namespace msum::cli

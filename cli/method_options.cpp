@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: Apache-2.0
+// Names of sum and union methods, and the options that select them.
+#include "method_options.hpp"
+
+#include <charconv>
+#include <utility>
+
+namespace msum::cli {
+
+namespace {
+
+const std::pair<const char*, SumMethod> kSumMethods[] = {
+    {"auto", SumMethod::Auto},
+    {"decomposition", SumMethod::Decomposition},
+    {"reduced-convolution", SumMethod::ReducedConvolution},
+    {"full-convolution", SumMethod::FullConvolution},
+};
+
+const std::pair<const char*, UnionMethod> kUnionMethods[] = {
+    {"arrangement", UnionMethod::Arrangement},
+    {"incremental", UnionMethod::Incremental},
+    {"divide-conquer", UnionMethod::DivideConquer},
+};
+
+Error usage_error(std::string message) {
+  Error e;
+  e.code = ErrorCode::Unsupported;
+  e.message = std::move(message);
+  return e;
+}
+
+template <class Table>
+std::vector<std::string> names_of(const Table& table) {
+  std::vector<std::string> names;
+  for (const auto& entry : table) names.emplace_back(entry.first);
+  return names;
+}
+
+bool parse_coord(std::string_view text, Coord& value) {
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size() && !text.empty();
+}
+
+Result<DecompositionMethod> decomposition_or_default(const std::string& name, const std::string& fallback) {
+  const std::string& chosen = name.empty() ? fallback : name;
+  if (chosen.empty()) return DecompositionOptions{}.method;
+  return parse_decomposition_method(chosen);
+}
+
+}  // namespace
+
+std::string to_string(SumMethod method) {
+  for (const auto& [name, value] : kSumMethods)
+    if (value == method) return name;
+  return "?";
+}
+
+std::string to_string(UnionMethod method) {
+  for (const auto& [name, value] : kUnionMethods)
+    if (value == method) return name;
+  return "?";
+}
+
+std::string decomposition_names() {
+  std::string names;
+  for (DecompositionMethod m : all_decomposition_methods()) {
+    if (!names.empty()) names += ", ";
+    names += std::string(msum::to_string(m));
+  }
+  return names;
+}
+
+void add_method_options(CLI::App& command, MethodOptions& o) {
+  command.add_option("--method", o.method, "How to compute the sum (auto currently means decomposition)")
+      ->check(CLI::IsMember(names_of(kSumMethods)))
+      ->capture_default_str();
+  auto* both = command.add_option("--decomposition", o.decomposition,
+                                  "Convex decomposition of both inputs: " + decomposition_names() + " (default " +
+                                      std::string(msum::to_string(DecompositionOptions{}.method)) + ")");
+  auto* p = command.add_option("--decomposition-p", o.decomposition_p, "Convex decomposition of A only");
+  auto* q = command.add_option("--decomposition-q", o.decomposition_q, "Convex decomposition of B only");
+  both->excludes(p)->excludes(q);
+  command.add_option("--direction", o.direction, "Chord direction DX,DY for the slab decomposition (default 0,1)");
+  command.add_option("--union", o.union_method, "How to take the union of the convex sums")
+      ->check(CLI::IsMember(names_of(kUnionMethods)))
+      ->capture_default_str();
+}
+
+Result<Point> parse_direction(const std::string& text) {
+  auto comma = text.find(',');
+  Coord dx = 0, dy = 0;
+  if (comma == std::string::npos || !parse_coord(std::string_view(text).substr(0, comma), dx) ||
+      !parse_coord(std::string_view(text).substr(comma + 1), dy))
+    return usage_error("--direction must be two integers DX,DY, e.g. 1,0 (got '" + text + "')");
+  if (dx == 0 && dy == 0) return usage_error("--direction must not be 0,0");
+  if (!in_exact_range(dx) || !in_exact_range(dy))
+    return usage_error("--direction components must be within +-" + std::to_string(kMaxAbsCoord));
+  return Point{dx, dy};
+}
+
+Result<SumOptions> to_sum_options(const MethodOptions& o) {
+  SumOptions s;
+  for (const auto& [name, value] : kSumMethods)
+    if (o.method == name) s.method = value;
+  for (const auto& [name, value] : kUnionMethods)
+    if (o.union_method == name) s.union_method = value;
+  auto dp = decomposition_or_default(o.decomposition_p, o.decomposition);
+  if (!dp) return dp.error();
+  auto dq = decomposition_or_default(o.decomposition_q, o.decomposition);
+  if (!dq) return dq.error();
+  s.decomposition_p.method = dp.value();
+  s.decomposition_q.method = dq.value();
+  if (!o.direction.empty()) {
+    auto d = parse_direction(o.direction);
+    if (!d) return d.error();
+    s.decomposition_p.direction = s.decomposition_q.direction = d.value();
+  }
+  return s;
+}
+
+}  // namespace msum::cli

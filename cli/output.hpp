@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: Apache-2.0
+// Choosing the output format and writing the output to a file or stdout.
+#pragma once
+
+#include <string>
+
+#include "msum/io.hpp"
+
+namespace msum::cli {
+
+/// The format named by --format; else the one the -o file's extension names (.dat, .wkt,
+/// .geojson, .json, .svg); else `fallback`. Unknown names are ErrorCode::Unsupported (exit 2).
+Result<Format> choose_format(const std::string& name, const std::string& path, Format fallback);
+
+/// Writes `text` to `path`, or to stdout when `path` is empty. Returns kExitOk, or prints
+/// "cannot write PATH" and returns kExitUsage.
+int write_output(const std::string& path, const std::string& text);
+
+}  // namespace msum::cli

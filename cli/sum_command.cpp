@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: Apache-2.0
+// `msum sum A B`: the Minkowski sum of two polygon files, written in a chosen format.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "inputs.hpp"
+#include "method_options.hpp"
+#include "output.hpp"
+#include "stopwatch.hpp"
+#include "summary.hpp"
+
+namespace msum::cli {
+
+namespace {
+
+struct SumArgs {
+  std::string a, b;
+  MethodOptions method;
+  InputOptions input;
+  std::string format, output, svg;
+  bool summary = false;
+  CLI::Option* summary_option = nullptr;
+};
+
+SvgScene make_scene(const Inputs& in, const SumResult& r, const std::vector<RatPolygonWithHoles>& sum) {
+  int k = in.grid.scale_exponent;
+  SvgScene scene;
+  scene.p = to_input_units(in.sets[0], k);
+  scene.q = to_input_units(in.sets[1], k);
+  scene.pieces_p = to_input_units(r.pieces_p, k);
+  scene.pieces_q = to_input_units(r.pieces_q, k);
+  scene.sum = sum;
+  scene.arrangement_edges = to_input_units(r.arrangement_edges, k);
+  return scene;
+}
+
+std::string render(Format format, const std::vector<RatPolygonWithHoles>& sum, const SumResult& r,
+                   const Inputs& in) {
+  switch (format) {
+    case Format::Dat: return write_dat(sum);
+    case Format::Wkt: return write_wkt(sum);
+    case Format::GeoJson: return write_geojson(sum);
+    case Format::Json: return write_json(sum, &r.stats);
+    case Format::Svg: return write_svg(make_scene(in, r, sum));
+  }
+  return {};
+}
+
+int run_sum(const SumArgs& args) {
+  auto options = to_sum_options(args.method);
+  if (!options) return report(options.error());
+  auto format = choose_format(args.format, args.output, Format::Dat);
+  if (!format) return report(format.error());
+  auto inputs = load_inputs({args.a, args.b}, args.input);
+  if (!inputs) return report(inputs.error());
+  const Inputs& in = inputs.value();
+  if (args.input.snap) report_snapping(in);
+
+  SumOptions sum_options = options.value();
+  sum_options.keep_details = format.value() == Format::Svg || !args.svg.empty();
+  Stopwatch sum_clock;
+  auto result = minkowski_sum(in.sets[0], in.sets[1], sum_options);
+  double ms_sum = sum_clock.milliseconds();
+  if (!result) return report(result.error());
+  const SumResult& r = result.value();
+
+  Stopwatch write_clock;
+  std::vector<RatPolygonWithHoles> sum = unscale(r.polygons, in.grid.scale_exponent);
+  if (int rc = write_output(args.output, render(format.value(), sum, r, in)); rc != kExitOk) return rc;
+  if (!args.svg.empty())
+    if (int rc = write_output(args.svg, write_svg(make_scene(in, r, sum))); rc != kExitOk) return rc;
+  double ms_write = write_clock.milliseconds();
+
+  bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();
+  if (summary) {
+    std::cerr << "msum sum " << args.a << " " << args.b << '\n';
+    print_summary(std::cerr, SumSummary{{args.a, args.b}, &in, &sum_options, &r.stats, &sum, in.ms_read, ms_sum, ms_write});
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_sum_command(CLI::App& app) {
+  auto args = std::make_shared<SumArgs>();
+  CLI::App* cmd = app.add_subcommand("sum", "Minkowski sum A + B of two polygon files");
+  cmd->footer(
+      "Input files: .dat (CGAL text format), .wkt, .geojson/.json; FILE:1 / FILE:2 select a polygon of a\n"
+      "two-polygon .dat file. Both inputs are put on one common grid; output is in the units of the files.\n"
+      "Example: msum sum robot.dat room.dat --format svg -o sum.svg");
+  cmd->add_option("A", args->a, "First polygon file (P)")->required();
+  cmd->add_option("B", args->b, "Second polygon file (Q)")->required();
+  add_method_options(*cmd, args->method);
+  cmd->add_option("--format", args->format,
+                  "Output format: dat (exact p/q), wkt, geojson (doubles, for viewing), json (exact, with "
+                  "statistics), svg (picture) [default: from the -o extension, else dat]")
+      ->check(CLI::IsMember({"dat", "wkt", "geojson", "json", "svg"}));
+  cmd->add_option("-o,--output", args->output, "Write the result to FILE instead of stdout (implies --summary)");
+  cmd->add_option("--svg", args->svg, "Also write an SVG picture of inputs, pieces, sum and arrangement to FILE");
+  args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
+                                       "Print a human summary (sizes, exact area, stage times) on stderr");
+  add_input_options(*cmd, args->input);
+  return {cmd, [args] { return run_sum(*args); }};
+}
+
+}  // namespace msum::cli

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: Apache-2.0
+// Formats the human summary of a sum: inputs, method, sizes, exact area and stage times.
+#include "summary.hpp"
+
+#include <cstdio>
+
+#include "method_options.hpp"
+
+namespace msum::cli {
+
+namespace {
+
+std::string ms(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string count(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string describe_input(const PolygonSet& set) {
+  return count(set.polygons().size(), "polygon", "polygons") + ", " +
+         count(set.vertex_count(), "vertex", "vertices") + ", " + count(hole_count(set), "hole", "holes");
+}
+
+std::string describe_method(const SumOptions& o) {
+  std::string text = to_string(o.method);
+  if (o.method != SumMethod::Auto && o.method != SumMethod::Decomposition) return text;
+  text += " (P: " + std::string(msum::to_string(o.decomposition_p.method)) +
+          ", Q: " + std::string(msum::to_string(o.decomposition_q.method)) + "; union: " + to_string(o.union_method) + ")";
+  return text;
+}
+
+std::size_t output_holes(const std::vector<RatPolygonWithHoles>& polygons) {
+  std::size_t n = 0;
+  for (const RatPolygonWithHoles& p : polygons) n += p.holes.size();
+  return n;
+}
+
+std::size_t output_vertices(const std::vector<RatPolygonWithHoles>& polygons) {
+  std::size_t n = 0;
+  for (const RatPolygonWithHoles& p : polygons) {
+    n += p.outer.size();
+    for (const RatRing& h : p.holes) n += h.size();
+  }
+  return n;
+}
+
+}  // namespace
+
+void print_summary(std::ostream& out, const SumSummary& s) {
+  const SumStats& st = *s.stats;
+  const auto& polygons = *s.output;
+  const char* names[] = {"P", "Q"};
+  for (std::size_t i = 0; i < s.specs.size() && i < 2; ++i)
+    out << "  " << names[i] << "            " << s.specs[i] << ": " << describe_input(s.inputs->sets[i]) << '\n';
+  out << "  grid         10^" << s.inputs->grid.scale_exponent << " per input unit"
+      << (s.inputs->grid.snapped ? " (snapped)" : " (exact)") << '\n';
+  out << "  method       " << describe_method(*s.options) << '\n';
+  out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; " << st.convex_sums << " convex sums, "
+      << st.input_segments << " segments\n";
+  out << "  arrangement  " << count(st.arrangement_vertices, "vertex", "vertices") << ", "
+      << count(st.arrangement_edges, "edge", "edges") << ", " << count(st.arrangement_faces, "face", "faces") << '\n';
+  out << "  output       " << count(polygons.size(), "polygon", "polygons") << ", "
+      << count(output_vertices(polygons), "vertex", "vertices") << ", "
+      << count(output_holes(polygons), "hole", "holes") << '\n';
+  mpq_class a = area(polygons);
+  out << "  area         " << to_exact_string(a) << " = " << to_double_string(a) << '\n';
+  out << "  time (ms)    read " << ms(s.ms_read) << ", decompose " << ms(st.ms_decompose) << ", convex sums "
+      << ms(st.ms_convex_sums) << ", union " << ms(st.ms_union) << ", sum total " << ms(s.ms_sum) << ", write "
+      << ms(s.ms_write) << '\n';
+  out << "  predicates   " << st.predicates_filtered << " filtered, " << st.predicates_exact << " exact, "
+      << st.constructions << " constructions\n";
+}
+
+}  // namespace msum::cli

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: Apache-2.0
+// Exact JSON writers: polygons (and decomposition pieces) with coordinates as "p/q" strings.
+#include "msum/io.hpp"
+
+namespace msum {
+
+namespace {
+
+void append_ring(std::string& out, const RatRing& ring) {
+  out += '[';
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (i > 0) out += ',';
+    out += "[\"" + to_exact_string(ring[i].x()) + "\",\"" + to_exact_string(ring[i].y()) + "\"]";
+  }
+  out += ']';
+}
+
+void append_polygon(std::string& out, const RatPolygonWithHoles& p) {
+  out += "{\"outer\":";
+  append_ring(out, p.outer);
+  out += ",\"holes\":[";
+  for (std::size_t i = 0; i < p.holes.size(); ++i) {
+    if (i > 0) out += ',';
+    append_ring(out, p.holes[i]);
+  }
+  out += "]}";
+}
+
+// Appends `"key":value` for a count, after a comma unless it is the first field.
+void field(std::string& out, const char* key, std::uint64_t value, bool first = false) {
+  out += first ? "\n    \"" : ",\n    \"";
+  out += key;
+  out += "\": " + std::to_string(value);
+}
+
+void field(std::string& out, const char* key, double value) {
+  out += ",\n    \"";
+  out += key;
+  out += "\": " + to_double_string(value);
+}
+
+void append_stats(std::string& out, const SumStats& s) {
+  out += ",\n  \"stats\": {";
+  field(out, "pieces_p", s.pieces_p, true);
+  field(out, "pieces_q", s.pieces_q);
+  field(out, "convex_sums", s.convex_sums);
+  field(out, "input_segments", s.input_segments);
+  field(out, "arrangement_vertices", s.arrangement_vertices);
+  field(out, "arrangement_edges", s.arrangement_edges);
+  field(out, "arrangement_faces", s.arrangement_faces);
+  field(out, "output_vertices", s.output_vertices);
+  field(out, "holes", s.holes);
+  field(out, "ms_decompose", s.ms_decompose);
+  field(out, "ms_convex_sums", s.ms_convex_sums);
+  field(out, "ms_union", s.ms_union);
+  field(out, "predicates_filtered", s.predicates_filtered);
+  field(out, "predicates_exact", s.predicates_exact);
+  field(out, "constructions", s.constructions);
+  out += "\n  }";
+}
+
+void append_metrics(std::string& out, const DecompositionMetrics& m) {
+  out += ",\n  \"metrics\": {";
+  field(out, "pieces", m.pieces, true);
+  field(out, "reflex_vertices", m.reflex_vertices);
+  field(out, "steiner_points", m.steiner_points);
+  field(out, "chords", m.chords);
+  field(out, "max_piece_size", m.max_piece_size);
+  field(out, "milliseconds", m.milliseconds);
+  out += "\n  }";
+}
+
+}  // namespace
+
+std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const SumStats* stats) {
+  std::string out = "{\n  \"polygons\": [";
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    out += i > 0 ? ",\n    " : "\n    ";
+    append_polygon(out, polygons[i]);
+  }
+  out += polygons.empty() ? "]" : "\n  ]";
+  out += ",\n  \"area\": \"" + to_exact_string(area(polygons)) + "\"";
+  if (stats != nullptr) append_stats(out, *stats);
+  out += "\n}\n";
+  return out;
+}
+
+std::string write_pieces_json(const std::vector<ConvexPiece>& pieces, const DecompositionMetrics* metrics) {
+  std::string out = "{\n  \"pieces\": [";
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    out += i > 0 ? ",\n    " : "\n    ";
+    append_ring(out, pieces[i]);
+  }
+  out += pieces.empty() ? "]" : "\n  ]";
+  if (metrics != nullptr) append_metrics(out, *metrics);
+  out += "\n}\n";
+  return out;
+}
+
+}  // namespace msum

@@ -109,7 +109,7 @@ SplitResult split_segments(const std::vector<WeightedSegment>& input) {
             [&](std::uint32_t i, std::uint32_t j) { return compare_xy(pool[i], pool[j]) == Sign::Negative; });
   std::vector<std::uint32_t> vertex_of(pool.size());
   for (std::size_t k = 0; k < by_xy.size(); ++k) {
-    if (k == 0 || compare_xy(pool[by_xy[k - 1]], pool[by_xy[k]]) != Sign::Zero) {
+    if (k == 0 || compare_xy(out.vertices.back(), pool[by_xy[k]]) != Sign::Zero) {
       out.vertices.push_back(std::move(pool[by_xy[k]]));
     }
     vertex_of[by_xy[k]] = static_cast<std::uint32_t>(out.vertices.size() - 1);

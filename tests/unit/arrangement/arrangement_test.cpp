@@ -150,6 +150,22 @@ TEST(Arrangement, ThreeSegmentsThroughOnePointMakeOneVertex) {
   EXPECT_EQ(a.boundary_cycles().size(), 1u);
 }
 
+// Regression (fork_part1 + fork_part2): merging equal vertices compared against a moved-from
+// point, so three constructions of one rational point became two or three vertices.
+TEST(Arrangement, ThreeCrossingsAtOneRationalPointMergeIntoOneVertex) {
+  std::vector<WeightedSegment> s;
+  add_ring(s, {{0, 0}, {1, 1}, {0, 1}});
+  add_ring(s, {{1, 0}, {0, 1}, {0, 0}});
+  add_ring(s, {{0, -1}, {1, 2}, {0, 2}});
+  Arrangement a(s);
+  std::size_t at_half = 0;
+  for (const auto& v : a.vertices()) at_half += v == RatPoint(mpq_class(1, 2), mpq_class(1, 2));
+  EXPECT_EQ(at_half, 1u);
+  for (std::size_t i = 1; i < a.vertices().size(); ++i) {
+    EXPECT_EQ(compare_xy(a.vertices()[i - 1], a.vertices()[i]), Sign::Negative) << "vertices sorted and distinct";
+  }
+}
+
 TEST(Arrangement, RationalCrossingIsExact) {
   std::vector<WeightedSegment> s;
   add_ring(s, {{0, 0}, {3, 0}, {0, 1}});

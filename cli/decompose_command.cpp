@@ -69,7 +69,11 @@ int run_decompose(const DecomposeArgs& args) {
   if (args.input.snap) report_snapping(in);
 
   auto decomposition = decompose(in.sets[0], options);
-  if (!decomposition) return report(decomposition.error());
+  if (!decomposition) {
+    Error e = decomposition.error();
+    if (e.file.empty()) e.file = in.parsed[0].file;  // the library does not know file names
+    return report(e);
+  }
   const Decomposition& d = decomposition.value();
   auto pieces = to_input_units(d.pieces, in.grid.scale_exponent);
   if (int rc = write_output(args.output, render(format.value(), in, pieces, d.metrics)); rc != kExitOk) return rc;

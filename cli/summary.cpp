@@ -59,8 +59,9 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   out << "  grid         10^" << s.inputs->grid.scale_exponent << " per input unit"
       << (s.inputs->grid.snapped ? " (snapped)" : " (exact)") << '\n';
   out << "  method       " << describe_method(*s.options) << '\n';
-  out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; " << st.convex_sums << " convex sums, "
-      << st.input_segments << " segments\n";
+  out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; "
+      << count(st.convex_sums, "convex sum", "convex sums") << ", " << count(st.input_segments, "segment", "segments")
+      << '\n';
   out << "  arrangement  " << count(st.arrangement_vertices, "vertex", "vertices") << ", "
       << count(st.arrangement_edges, "edge", "edges") << ", " << count(st.arrangement_faces, "face", "faces") << '\n';
   out << "  output       " << count(polygons.size(), "polygon", "polygons") << ", "

@@ -80,7 +80,7 @@ std::string write_pieces_json(const std::vector<ConvexPiece>& pieces, const Deco
 
 /// A rational as exact text: "7", "-7/2" (lowest terms; integers without a denominator).
 std::string to_exact_string(const mpq_class& value);
-/// A rational as the shortest decimal that reads back as the same double (for viewing formats).
+/// The double nearest to a rational, as the shortest decimal that reads back as it (viewing formats).
 std::string to_double_string(const mpq_class& value);
 /// A double the same way (std::to_chars shortest round trip), e.g. "0.1", "1e+20".
 std::string to_double_string(double value);

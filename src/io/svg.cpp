@@ -116,8 +116,8 @@ struct Layer {
 
 constexpr Layer kSum{"sum", R"(fill="#9ecae1" fill-opacity="0.85" stroke="#08519c" stroke-width="1.5")"};
 constexpr Layer kArrangement{"arrangement", R"(fill="none" stroke="#525252" stroke-width="0.4" stroke-opacity="0.7")"};
-constexpr Layer kP{"p", R"(fill="#fc9272" fill-opacity="0.35" stroke="#cb181d" stroke-width="1.5")"};
-constexpr Layer kQ{"q", R"(fill="#a1d99b" fill-opacity="0.35" stroke="#238b45" stroke-width="1.5")"};
+constexpr Layer kP{"p", R"(fill="#fc9272" fill-opacity="0.25" stroke="#cb181d" stroke-width="1.5")"};
+constexpr Layer kQ{"q", R"(fill="#a1d99b" fill-opacity="0.3" stroke="#238b45" stroke-width="1.5")"};
 constexpr Layer kPiecesP{"pieces-p",
                          R"(fill="none" stroke="#cb181d" stroke-width="0.6" stroke-opacity="0.6" stroke-dasharray="3 2")"};
 constexpr Layer kPiecesQ{"pieces-q",

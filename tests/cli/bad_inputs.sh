@@ -1,0 +1,54 @@
+# SPDX-License-Identifier: Apache-2.0
+# Every file in tests/data/bad/ fails with its documented exit status and a message naming the file and the defect.
+source "$(dirname "$0")/common.bash"
+square good.dat 0 0 1
+shopt -s nullglob
+files=("$DATA"/bad/*)
+[ ${#files[@]} -gt 0 ] || fail "no files in $DATA/bad"
+
+for f in "${files[@]}"; do
+  name=$(basename "$f")
+  # Documented status and a pattern the message must contain (docs/cli.md, "Exit status").
+  case "$name" in
+    empty-outer-ring*) want=3 pattern="no vertices|empty" ;;
+    self-intersection*) want=3 pattern="cross|intersect|overlap" ;;
+    spike* | t-junction*) want=3 pattern="touches|lies on" ;;
+    truncated*) want=3 pattern="ends|end of|unexpected end" ;;
+    trailing-token*) want=3 pattern="unexpected .* after" ;;
+    non-numeric* | string-coordinate*) want=3 pattern="not a number|expected a number" ;;
+    zero-denominator*) want=3 pattern="zero denominator" ;;
+    unclosed-ring*) want=3 pattern="not closed" ;;
+    wkt-missing-comma*) want=3 pattern="expected ','" ;;
+    too-few*) want=3 pattern="at least 3|distinct vertices" ;;
+    repeated-vertex*) want=3 pattern="repeats vertex" ;;
+    zero-length*) want=3 pattern="zero-length edge" ;;
+    zero-area* | collinear*) want=3 pattern="zero area|collinear" ;;
+    hole-outside*) want=3 pattern="not inside the outer ring" ;;
+    hole-inside-hole*) want=3 pattern="inside hole|nest" ;;
+    hole-crossing* | hole-through*) want=3 pattern="crosses" ;;
+    hole-sharing-edge*) want=3 pattern="overlaps" ;;
+    out-of-range*) want=4 pattern="outside the exact range" ;;
+    inexact*) want=4 pattern="no power of ten|--snap" ;;
+    *) want="" pattern="." ;;  # undocumented: must still be 3 or 4 with a message
+  esac
+  run sum "$f" "$TMP/good.dat"
+  if [ -n "$want" ]; then
+    expect_rc "$want" "$name"
+  elif [ "$rc" -ne 3 ] && [ "$rc" -ne 4 ]; then
+    fail "$name: exit status $rc, expected 3 or 4"
+  fi
+  expect_err "$pattern" "$name names the defect"
+  expect_err "${name//./\\.}" "$name is named in the message"
+  if grep -q "internal error" "$TMP/err"; then fail "$name: reported as an internal error"; fi
+  # The same file as the second input and under decompose fails the same way.
+  status=$rc
+  run sum "$TMP/good.dat" "$f"; expect_rc "$status" "$name as second input"
+  run decompose "$f" --method slab; expect_rc "$status" "decompose $name"
+done
+
+# Inexact input is accepted with --snap, which reports how far it moved.
+for f in "$DATA"/bad/inexact*; do
+  run sum "$f" "$TMP/good.dat" --snap; expect_rc 0 "$(basename "$f") --snap"
+  expect_err "snapped" "$(basename "$f") --snap reports the snapping"
+done
+finish

@@ -1,0 +1,56 @@
+# SPDX-License-Identifier: Apache-2.0
+# CLI usage: bad arguments exit 2, help and version exit 0, unimplemented methods say so, missing files exit 3.
+source "$(dirname "$0")/common.bash"
+square a.dat 0 0 1
+square b.dat 0 0 2
+A=$TMP/a.dat
+B=$TMP/b.dat
+
+run; expect_rc 2 "no command"
+run frobnicate; expect_rc 2 "unknown command"
+run sum "$A"; expect_rc 2 "sum with one input"
+run sum "$A" "$B" --method bogus; expect_rc 2 "unknown --method"
+run sum "$A" "$B" --format png; expect_rc 2 "unknown --format"
+run sum "$A" "$B" --union bogus; expect_rc 2 "unknown --union"
+run sum "$A" "$B" --decomposition bogus; expect_rc 2 "unknown --decomposition"
+expect_err "bogus" "unknown --decomposition names the value"
+run sum "$A" "$B" --decomposition-q bogus; expect_rc 2 "unknown --decomposition-q"
+run sum "$A" "$B" --decomposition slab --decomposition-p slab; expect_rc 2 "--decomposition with --decomposition-p"
+run sum "$A" "$B" --direction 0,0; expect_rc 2 "zero --direction"
+run sum "$A" "$B" --direction east; expect_rc 2 "non-numeric --direction"
+expect_err "direction" "bad --direction is named"
+run sum "$A" "$B" --scale -1; expect_rc 2 "negative --scale"
+run sum "$A" "$B" --no-such-option; expect_rc 2 "unknown option"
+run decompose "$A"; expect_rc 2 "decompose without --method"
+run decompose "$A" --method bogus; expect_rc 2 "decompose with an unknown method"
+run bench "$A" "$B" --repeat 0; expect_rc 2 "bench --repeat 0"
+
+run sum "$A" "$B" --method reduced-convolution; expect_rc 2 "reduced convolution (not built yet)"
+expect_err "not implemented" "reduced convolution says it is not implemented"
+run sum "$A" "$B" --method full-convolution; expect_rc 2 "full convolution (not built yet)"
+expect_err "not implemented" "full convolution says it is not implemented"
+run sum "$A" "$B" --union incremental; expect_rc 2 "incremental union (not built yet)"
+expect_err "implemented" "incremental union says it is not implemented"
+run sum "$A" "$B" --union divide-conquer; expect_rc 2 "divide-and-conquer union (not built yet)"
+expect_err "implemented" "divide-and-conquer union says it is not implemented"
+
+run sum "$TMP/missing.dat" "$B"; expect_rc 3 "missing input file"
+expect_err "cannot open" "missing file message"
+expect_err "missing\.dat" "missing file is named"
+run sum "$A" "$B" -o "$TMP/no/such/dir/out.dat"; expect_rc 2 "unwritable -o"
+expect_err "cannot write" "unwritable -o message"
+
+run --help; expect_rc 0 "--help"
+grep -q "sum" "$TMP/out" || fail "--help lists the sum command"
+grep -q "bench" "$TMP/out" || fail "--help lists the bench command"
+run --version; expect_rc 0 "--version"
+grep -Eq "^msum [0-9]+\.[0-9]+\.[0-9]+" "$TMP/out" || fail "--version prints 'msum X.Y.Z': $(cat "$TMP/out")"
+for c in sum decompose bench; do
+  run "$c" --help; expect_rc 0 "$c --help"
+  grep -q -- "--method" "$TMP/out" || fail "$c --help explains --method"
+done
+run sum --help
+for o in --decomposition --direction --union --format --svg --summary --scale --snap --feature; do
+  grep -q -- "$o" "$TMP/out" || fail "sum --help explains $o"
+done
+finish

@@ -1,0 +1,472 @@
+// SPDX-License-Identifier: Apache-2.0
+// Properties of every decomposition on hand-made polygons and on CGAL's test polygons.
+//
+// For every method and input: pieces are convex and counter-clockwise (each vertex on or left of
+// every edge line, positive area); their areas sum exactly to the polygon's area; they are
+// interior-disjoint and cover the polygon (each piece's vertex centroid is inside the polygon and
+// in no other piece; at seeded random rational points, point location in the polygon agrees with
+// point location in the pieces); piece vertices lie in the polygon; the piece count respects the
+// paper's bounds (slab <= 2r + 1 and AB <= r + 1 without holes).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "msum/decompose.hpp"
+#include "msum/polygon.hpp"
+
+namespace msum {
+namespace {
+
+// ---- Inputs ---------------------------------------------------------------------------------
+
+// Parses one token of a CGAL .dat file exactly: an integer, "p/q" or a decimal such as "-0.25".
+mpq_class parse_exact(const std::string& token) {
+  const std::size_t dot = token.find('.');
+  if (dot == std::string::npos) {
+    mpq_class v(token, 10);  // base 10: the default base 0 would read "010" as octal
+    v.canonicalize();
+    return v;
+  }
+  std::string digits = token.substr(0, dot) + token.substr(dot + 1);
+  mpz_class den = 1;
+  for (std::size_t i = dot + 1; i < token.size(); ++i) den *= 10;
+  mpq_class v(mpz_class(digits, 10), den);
+  v.canonicalize();
+  return v;
+}
+
+// A CGAL .dat polygon (outer ring, then optionally the hole count and the holes) as grid rings,
+// scaled by the smallest power of ten that makes every coordinate an integer.
+std::vector<Ring> load_dat(const std::string& name) {
+  std::ifstream in(std::string(MSUM_TEST_DATA) + "/cgal/test/" + name);
+  EXPECT_TRUE(in.good()) << name;
+  std::vector<std::string> tokens{std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+  std::size_t at = 0;
+  std::vector<std::vector<mpq_class>> rings;
+  auto read_ring = [&] {
+    const int n = std::stoi(tokens.at(at++));
+    std::vector<mpq_class> coords;
+    for (int i = 0; i < 2 * n; ++i) coords.push_back(parse_exact(tokens.at(at++)));
+    rings.push_back(std::move(coords));
+  };
+  read_ring();
+  if (at < tokens.size()) {
+    const int holes = std::stoi(tokens.at(at++));
+    for (int h = 0; h < holes; ++h) read_ring();
+  }
+  mpz_class scale = 1;
+  auto all_integer = [&] {
+    for (const auto& r : rings) {
+      for (const mpq_class& c : r) {
+        if (mpq_class(c * scale).get_den() != 1) return false;
+      }
+    }
+    return true;
+  };
+  while (!all_integer()) scale *= 10;
+  std::vector<Ring> out;
+  for (const auto& r : rings) {
+    Ring ring;
+    for (std::size_t i = 0; i < r.size(); i += 2) {
+      mpq_class x = r[i] * scale, y = r[i + 1] * scale;
+      ring.push_back({x.get_num().get_si(), y.get_num().get_si()});
+    }
+    out.push_back(std::move(ring));
+  }
+  return out;
+}
+
+Ring rect(Coord x0, Coord y0, Coord x1, Coord y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+// A comb: a spine 0 <= y <= 2 and `teeth` teeth of varying heights.
+Ring comb(int teeth) {
+  Ring r{{0, 0}, {Coord{4} * teeth - 1, 0}};
+  for (int t = teeth - 1; t >= 0; --t) {
+    const Coord x = 4 * t, h = 5 + (t * 7) % 11;
+    r.push_back({x + 3, h});
+    r.push_back({x, h});
+    if (t > 0) {
+      r.push_back({x, 2});
+      r.push_back({x - 1, 2});
+    }
+  }
+  return r;
+}
+
+struct Case {
+  std::string name;
+  std::vector<Ring> rings;
+  std::string file = {};  ///< when set, the rings come from this CGAL test file (read in the test)
+
+  std::vector<Ring> load() const { return file.empty() ? rings : load_dat(file); }
+};
+
+std::vector<Case> hand_made_cases() {
+  std::vector<Case> cases;
+  cases.push_back({"square", {rect(0, 0, 4, 4)}});
+  cases.push_back({"triangle", {{{0, 0}, {7, 1}, {3, 5}}}});
+  cases.push_back({"l_shape", {{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}}}});
+  cases.push_back({"comb", {comb(5)}});
+  // Collinear vertices on edges, one of them exactly below the reflex vertex (2, 2).
+  cases.push_back({"collinear_l", {{{0, 0}, {2, 0}, {4, 0}, {4, 2}, {3, 2}, {2, 2}, {2, 3}, {2, 4}, {0, 4}, {0, 2}}}});
+  cases.push_back({"convex_collinear", {{{0, 0}, {2, 0}, {4, 0}, {4, 4}, {0, 4}}}});
+  cases.push_back({"one_hole", {rect(0, 0, 10, 10), rect(3, 3, 6, 6)}});
+  cases.push_back({"two_holes", {rect(0, 0, 12, 8), rect(2, 2, 4, 4), {{7, 3}, {10, 5}, {8, 6}}}});
+  cases.push_back({"diamond_hole", {rect(0, 0, 20, 20), {{10, 3}, {17, 10}, {10, 17}, {3, 10}}}});
+  // The vertical chord down from the outer reflex vertex (6, 8) ends exactly at the hole's top
+  // vertex (6, 4), whose own upward chord is the same segment.
+  cases.push_back({"hole_below_reflex", {{{0, 0}, {12, 0}, {12, 12}, {6, 12}, {6, 8}, {0, 8}}, {{4, 2}, {8, 2}, {6, 4}}}});
+  // Non-convex hole in a non-convex outer ring.
+  cases.push_back({"l_hole_in_notch",
+                   {{{0, 0}, {20, 0}, {20, 20}, {12, 20}, {12, 14}, {8, 14}, {8, 20}, {0, 20}},
+                    {{3, 3}, {9, 3}, {9, 5}, {5, 5}, {5, 9}, {3, 9}}}});
+  // A hole touching the outer ring at a point of its left edge.
+  cases.push_back({"hole_touching_outer", {rect(0, 0, 10, 10), {{0, 5}, {4, 3}, {4, 7}}}});
+  // Two holes touching each other at a vertex.
+  cases.push_back({"holes_touching", {rect(0, 0, 12, 10), {{2, 2}, {6, 5}, {2, 8}}, {{6, 5}, {10, 2}, {10, 8}}}});
+  cases.push_back({"big_comb", {comb(120)}});
+  return cases;
+}
+
+const char* const kCgalFiles[] = {
+    "comb_part1.dat",  "comb_part2.dat",   "fork_part1.dat",   "fork_part2.dat",       "knife_part1.dat",
+    "knife_part2.dat", "random_part1.dat", "random_part2.dat", "star_50_1.dat",        "star_50_2.dat",
+    "star_100_1.dat",  "star_100_2.dat",   "mchain_part1.dat", "pwh1.dat",             "pwh2.dat",
+    "pwh3.dat",        "deg_square.dat",   "comb_100.dat",     "l_shape.dat",          "small_robot.dat",
+    "small_convex_robot.dat",
+};
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cases = hand_made_cases();
+  for (const char* file : kCgalFiles) {
+    std::string name(file);
+    cases.push_back({"cgal_" + name.substr(0, name.size() - 4), {}, name});
+  }
+  return cases;
+}
+
+// ---- Independent checks -----------------------------------------------------------------------
+
+// Convex and counter-clockwise: every vertex on or left of every edge's line, and positive area.
+bool convex_ccw(const RatRing& ring) {
+  const std::size_t n = ring.size();
+  if (n < 3 || twice_signed_area(ring) <= 0) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ring[i] == ring[(i + 1) % n]) return false;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (orientation(ring[i], ring[(i + 1) % n], ring[j]) == Sign::Negative) return false;
+    }
+  }
+  return true;
+}
+
+std::size_t reflex_count(const PolygonWithHoles& p) {
+  std::size_t r = 0;
+  auto count = [&](const Ring& ring) {
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (orientation(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]) == Sign::Negative) ++r;
+    }
+  };
+  count(p.outer().vertices());
+  for (const Polygon& h : p.holes()) count(h.vertices());
+  return r;
+}
+
+RatPoint vertex_centroid(const RatRing& ring) {
+  mpq_class x = 0, y = 0;
+  for (const RatPoint& p : ring) {
+    x += p.x();
+    y += p.y();
+  }
+  const mpq_class n(static_cast<long>(ring.size()));
+  return RatPoint(x / n, y / n);
+}
+
+void check_decomposition(const PolygonWithHoles& polygon, const Decomposition& d, DecompositionMethod method,
+                         const std::string& label) {
+  SCOPED_TRACE(label);
+  ASSERT_FALSE(d.pieces.empty());
+  EXPECT_EQ(d.metrics.pieces, d.pieces.size());
+  const std::size_t r = reflex_count(polygon);
+  EXPECT_EQ(d.metrics.reflex_vertices, r);
+  std::size_t max_size = 0;
+  mpq_class total = 0;
+  for (std::size_t i = 0; i < d.pieces.size(); ++i) {
+    const RatRing& piece = d.pieces[i];
+    ASSERT_TRUE(convex_ccw(piece)) << "piece " << i;
+    total += twice_signed_area(piece);
+    max_size = std::max(max_size, piece.size());
+    for (const RatPoint& v : piece) EXPECT_NE(locate(polygon, v), Location::Outside) << v.to_string();
+  }
+  EXPECT_EQ(d.metrics.max_piece_size, max_size);
+  EXPECT_EQ(total, 2 * polygon.area()) << "areas do not add up";
+
+  // Interior-disjoint: each piece's centroid lies inside the polygon and in no other piece.
+  for (std::size_t i = 0; i < d.pieces.size(); ++i) {
+    const RatPoint c = vertex_centroid(d.pieces[i]);
+    ASSERT_EQ(locate(d.pieces[i], c), Location::Inside);
+    EXPECT_EQ(locate(polygon, c), Location::Inside) << "piece " << i;
+    for (std::size_t j = 0; j < d.pieces.size(); ++j) {
+      if (j != i) {
+        ASSERT_EQ(locate(d.pieces[j], c), Location::Outside) << "pieces " << i << " and " << j;
+      }
+    }
+  }
+
+  // Random exact points: inside the polygon iff inside exactly one piece or on piece boundaries.
+  Coord x0 = polygon.outer()[0].x, x1 = x0, y0 = polygon.outer()[0].y, y1 = y0;
+  for (const Point& p : polygon.outer().vertices()) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  }
+  std::mt19937_64 rng(20020901);
+  const long den = 7;
+  std::uniform_int_distribution<long> ux(x0 * den, x1 * den), uy(y0 * den, y1 * den);
+  for (int k = 0; k < 150; ++k) {
+    const RatPoint p(mpq_class(ux(rng), den), mpq_class(uy(rng), den));
+    std::size_t inside = 0, boundary = 0;
+    for (const RatRing& piece : d.pieces) {
+      const Location l = locate(piece, p);
+      inside += l == Location::Inside;
+      boundary += l == Location::Boundary;
+    }
+    const Location where = locate(polygon, p);
+    SCOPED_TRACE(p.to_string());
+    if (where == Location::Outside) {
+      EXPECT_EQ(inside + boundary, 0u);
+    } else if (where == Location::Boundary) {
+      EXPECT_EQ(inside, 0u);
+      EXPECT_GE(boundary, 1u);
+    } else {
+      EXPECT_TRUE((inside == 1 && boundary == 0) || (inside == 0 && boundary >= 2))
+          << inside << " inside, " << boundary << " on the boundary";
+    }
+  }
+
+  // Counts. Without holes every chord adds one piece; a hole's first chord adds none.
+  EXPECT_LE(d.pieces.size(), d.metrics.chords + 1);
+  if (!polygon.has_holes() && r == 0) {
+    EXPECT_EQ(d.pieces.size(), 1u);
+  }
+  switch (method) {
+    case DecompositionMethod::GreedyConvex:
+      EXPECT_EQ(d.metrics.steiner_points, 0u);
+      EXPECT_EQ(d.pieces.size(), d.metrics.chords + 1);
+      break;
+    case DecompositionMethod::Slab:
+      EXPECT_LE(d.metrics.chords, 2 * r);
+      if (!polygon.has_holes()) {
+        EXPECT_LE(d.pieces.size(), 2 * r + 1);
+      }
+      break;
+    case DecompositionMethod::AngleBisector:
+      EXPECT_LE(d.metrics.chords, r);
+      if (!polygon.has_holes()) {
+        EXPECT_LE(d.pieces.size(), r + 1);
+      }
+      break;
+  }
+}
+
+// ---- Tests ------------------------------------------------------------------------------------
+
+struct Param {
+  DecompositionMethod method;
+  Case input;
+};
+
+class DecompositionProperty : public ::testing::TestWithParam<Param> {};
+
+TEST_P(DecompositionProperty, PiecesPartitionThePolygon) {
+  const Param& param = GetParam();
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings(param.input.load());
+  ASSERT_TRUE(polygon.ok()) << polygon.error().describe();
+  DecompositionOptions options;
+  options.method = param.method;
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  if (param.method == DecompositionMethod::GreedyConvex && polygon.value().has_holes()) {
+    ASSERT_FALSE(d.ok());
+    EXPECT_EQ(d.error().code, ErrorCode::Unsupported);
+    EXPECT_EQ(d.error().message, "greedy-convex takes polygons without holes; use slab or angle-bisector");
+    return;
+  }
+  ASSERT_TRUE(d.ok()) << d.error().describe();
+  check_decomposition(polygon.value(), d.value(), param.method, param.input.name);
+}
+
+std::vector<Param> all_params() {
+  std::vector<Param> params;
+  for (DecompositionMethod m : all_decomposition_methods()) {
+    for (Case& c : all_cases()) params.push_back({m, std::move(c)});
+  }
+  return params;
+}
+
+std::string param_name(const ::testing::TestParamInfo<Param>& info) {
+  std::string method(to_string(info.param.method));
+  std::replace(method.begin(), method.end(), '-', '_');
+  return method + "_" + info.param.input.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Decompose, DecompositionProperty, ::testing::ValuesIn(all_params()), param_name);
+
+// Slab chords in other directions: horizontal, skewed, and a long integer vector.
+TEST(SlabDecomposition, AnyDirection) {
+  for (const Point& dir : {Point{1, 0}, Point{1, 2}, Point{-3, 1}, Point{1000003, -999999}}) {
+    for (const Case& c : all_cases()) {
+      Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings(c.load());
+      ASSERT_TRUE(polygon.ok());
+      DecompositionOptions options;
+      options.method = DecompositionMethod::Slab;
+      options.direction = dir;
+      Result<Decomposition> d = decompose(polygon.value(), options);
+      ASSERT_TRUE(d.ok()) << d.error().describe();
+      check_decomposition(polygon.value(), d.value(), options.method,
+                          c.name + " direction " + std::to_string(dir.x) + "," + std::to_string(dir.y));
+    }
+  }
+}
+
+TEST(SlabDecomposition, ZeroDirectionIsAnError) {
+  DecompositionOptions options;
+  options.method = DecompositionMethod::Slab;
+  options.direction = {0, 0};
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings({{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}}});
+  ASSERT_TRUE(polygon.ok());
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().code, ErrorCode::Unsupported);
+}
+
+TEST(SlabDecomposition, VerticalChordsOfAnLShape) {
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings({{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}}});
+  ASSERT_TRUE(polygon.ok());
+  DecompositionOptions options;
+  options.method = DecompositionMethod::Slab;
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  ASSERT_TRUE(d.ok());
+  // One chord, down from (2, 2) to (2, 0): a 2x4 and a 2x2 rectangle; (2, 0) is a Steiner point.
+  EXPECT_EQ(d.value().pieces.size(), 2u);
+  EXPECT_EQ(d.value().metrics.chords, 1u);
+  EXPECT_EQ(d.value().metrics.steiner_points, 1u);
+  EXPECT_EQ(d.value().metrics.max_piece_size, 4u);
+}
+
+TEST(SlabDecomposition, ChordEndingAtAHoleVertexIsSharedByBothEnds) {
+  Result<PolygonWithHoles> polygon =
+      PolygonWithHoles::from_rings({{{0, 0}, {12, 0}, {12, 12}, {6, 12}, {6, 8}, {0, 8}}, {{4, 2}, {8, 2}, {6, 4}}});
+  ASSERT_TRUE(polygon.ok());
+  DecompositionOptions options;
+  options.method = DecompositionMethod::Slab;
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  ASSERT_TRUE(d.ok());
+  // Chords: (6,8)-(6,4) once (shot from both ends), and up and down from the hole's corners
+  // (4,2) and (8,2); with one hole, 5 chords make 5 pieces.
+  EXPECT_EQ(d.value().metrics.chords, 5u);
+  EXPECT_EQ(d.value().pieces.size(), 5u);
+  // The chord (6,8)-(6,4) separates two pieces; on the right (6,8) is a straight vertex, dropped.
+  auto pieces_with = [&](Point a, Point b) {
+    std::size_t k = 0;
+    for (const RatRing& piece : d.value().pieces) {
+      k += std::find(piece.begin(), piece.end(), RatPoint(a)) != piece.end() &&
+           std::find(piece.begin(), piece.end(), RatPoint(b)) != piece.end();
+    }
+    return k;
+  };
+  EXPECT_EQ(pieces_with({6, 8}, {6, 4}), 1u);
+  EXPECT_EQ(pieces_with({6, 12}, {6, 4}), 1u);
+}
+
+TEST(AngleBisectorDecomposition, OneChordPerReflexVertexOfACombAtMost) {
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings({comb(30)});
+  ASSERT_TRUE(polygon.ok());
+  DecompositionOptions options;
+  options.method = DecompositionMethod::AngleBisector;
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  ASSERT_TRUE(d.ok());
+  EXPECT_LE(d.value().metrics.chords, d.value().metrics.reflex_vertices);
+  EXPECT_EQ(d.value().pieces.size(), d.value().metrics.chords + 1);
+}
+
+TEST(DecompositionConvexInput, IsOnePieceEqualToItself) {
+  for (DecompositionMethod m : all_decomposition_methods()) {
+    for (const Ring& ring : {rect(0, 0, 4, 4), Ring{{0, 0}, {7, 1}, {3, 5}}, Ring{{1, 1}, {5, 0}, {9, 3}, {4, 8}, {0, 5}}}) {
+      Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings({ring});
+      ASSERT_TRUE(polygon.ok());
+      DecompositionOptions options;
+      options.method = m;
+      Result<Decomposition> d = decompose(polygon.value(), options);
+      ASSERT_TRUE(d.ok());
+      ASSERT_EQ(d.value().pieces.size(), 1u);
+      EXPECT_EQ(d.value().pieces[0], to_rat_ring(polygon.value().outer().vertices()));
+      EXPECT_EQ(d.value().metrics.chords, 0u);
+      EXPECT_EQ(d.value().metrics.steiner_points, 0u);
+    }
+  }
+}
+
+TEST(DecompositionConvexInput, CollinearVerticesAreDropped) {
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings({{{0, 0}, {2, 0}, {4, 0}, {4, 4}, {0, 4}}});
+  ASSERT_TRUE(polygon.ok());
+  Result<Decomposition> d = decompose(polygon.value(), DecompositionOptions{});
+  ASSERT_TRUE(d.ok());
+  ASSERT_EQ(d.value().pieces.size(), 1u);
+  const RatRing expected{RatPoint(Point{0, 0}), RatPoint(Point{4, 0}), RatPoint(Point{4, 4}), RatPoint(Point{0, 4})};
+  EXPECT_EQ(d.value().pieces[0], expected);
+}
+
+TEST(GreedyConvexDecomposition, HolesAreUnsupported) {
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings({rect(0, 0, 10, 10), rect(3, 3, 6, 6)});
+  ASSERT_TRUE(polygon.ok());
+  DecompositionOptions options;
+  options.method = DecompositionMethod::GreedyConvex;
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().code, ErrorCode::Unsupported);
+}
+
+TEST(GreedyConvexDecomposition, LShapeIsTwoPieces) {
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings({{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}}});
+  ASSERT_TRUE(polygon.ok());
+  DecompositionOptions options;
+  options.method = DecompositionMethod::GreedyConvex;
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.value().pieces.size(), 2u);
+  EXPECT_EQ(d.value().metrics.chords, 1u);
+}
+
+TEST(DecompositionOfASet, ConcatenatesPiecesAndSumsMetrics) {
+  Result<PolygonWithHoles> a = PolygonWithHoles::from_rings({{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}}});
+  Result<PolygonWithHoles> b = PolygonWithHoles::from_rings({rect(10, 0, 20, 10), rect(13, 3, 16, 6)});
+  ASSERT_TRUE(a.ok() && b.ok());
+  const PolygonSet set({a.value(), b.value()});
+  DecompositionOptions options;
+  options.method = DecompositionMethod::Slab;
+  Result<Decomposition> da = decompose(a.value(), options), db = decompose(b.value(), options);
+  Result<Decomposition> ds = decompose(set, options);
+  ASSERT_TRUE(da.ok() && db.ok() && ds.ok());
+  EXPECT_EQ(ds.value().pieces.size(), da.value().pieces.size() + db.value().pieces.size());
+  EXPECT_EQ(ds.value().metrics.pieces, ds.value().pieces.size());
+  EXPECT_EQ(ds.value().metrics.chords, da.value().metrics.chords + db.value().metrics.chords);
+  EXPECT_EQ(ds.value().metrics.reflex_vertices, da.value().metrics.reflex_vertices + db.value().metrics.reflex_vertices);
+  EXPECT_EQ(ds.value().metrics.steiner_points, da.value().metrics.steiner_points + db.value().metrics.steiner_points);
+  EXPECT_EQ(ds.value().metrics.max_piece_size,
+            std::max(da.value().metrics.max_piece_size, db.value().metrics.max_piece_size));
+
+  options.method = DecompositionMethod::GreedyConvex;
+  Result<Decomposition> greedy = decompose(set, options);
+  ASSERT_FALSE(greedy.ok());
+  EXPECT_EQ(greedy.error().code, ErrorCode::Unsupported);
+  EXPECT_EQ(greedy.error().polygon, 1);
+}
+
+}  // namespace
+}  // namespace msum

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -393,6 +394,48 @@ TEST(AngleBisectorDecomposition, OneChordPerReflexVertexOfACombAtMost) {
   ASSERT_TRUE(d.ok());
   EXPECT_LE(d.value().metrics.chords, d.value().metrics.reflex_vertices);
   EXPECT_EQ(d.value().pieces.size(), d.value().metrics.chords + 1);
+}
+
+// The chord up from (5, 3) ends exactly at the opposite reflex vertex (5, 7) and splits its
+// angle into two convex ones, so (5, 7) shoots no chord of its own.
+TEST(AngleBisectorDecomposition, ChordEndingAtAReflexVertexEliminatesIt) {
+  Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings(
+      {{{0, 0}, {4, 0}, {5, 3}, {6, 0}, {10, 0}, {10, 10}, {6, 10}, {5, 7}, {4, 10}, {0, 10}}});
+  ASSERT_TRUE(polygon.ok());
+  DecompositionOptions options;
+  options.method = DecompositionMethod::AngleBisector;
+  Result<Decomposition> d = decompose(polygon.value(), options);
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.value().metrics.reflex_vertices, 2u);
+  EXPECT_EQ(d.value().metrics.chords, 1u);
+  EXPECT_EQ(d.value().pieces.size(), 2u);
+  EXPECT_EQ(d.value().metrics.steiner_points, 0u);
+  check_decomposition(polygon.value(), d.value(), options.method, "facing notches");
+}
+
+// Coordinates near the top of the exact range (|c| < 2^31): the hand-made cases scaled by 10^8.
+TEST(DecompositionLargeCoordinates, HandMadeCasesScaled) {
+  for (const Case& c : hand_made_cases()) {
+    Coord extent = 0;
+    for (const Ring& ring : c.rings) {
+      for (const Point& p : ring) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+    }
+    if (extent > 21) continue;
+    std::vector<Ring> scaled = c.rings;
+    for (Ring& ring : scaled) {
+      for (Point& p : ring) p = {p.x * 100000000 - 1000000000, p.y * 100000000 - 1000000000};
+    }
+    Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings(scaled);
+    ASSERT_TRUE(polygon.ok()) << c.name << ": " << polygon.error().describe();
+    for (DecompositionMethod m : all_decomposition_methods()) {
+      if (m == DecompositionMethod::GreedyConvex && polygon.value().has_holes()) continue;
+      DecompositionOptions options;
+      options.method = m;
+      Result<Decomposition> d = decompose(polygon.value(), options);
+      ASSERT_TRUE(d.ok()) << d.error().describe();
+      check_decomposition(polygon.value(), d.value(), m, c.name + " scaled, " + std::string(to_string(m)));
+    }
+  }
 }
 
 TEST(DecompositionConvexInput, IsOnePieceEqualToItself) {

@@ -1,13 +1,16 @@
 # SPDX-License-Identifier: Apache-2.0
 # Unit and property tests (GoogleTest); the CGAL oracle is a separate, test-only target.
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(support)
+
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/property/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/property/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*_test.cpp)
 add_executable(msum_tests ${test_srcs})
 target_include_directories(msum_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(msum_tests PRIVATE msum GTest::gtest GTest::gtest_main)
+target_link_libraries(msum_tests PRIVATE msum msum_testsupport GTest::gtest GTest::gtest_main)
 target_compile_definitions(msum_tests PRIVATE MSUM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-include(GoogleTest)
 gtest_discover_tests(msum_tests DISCOVERY_TIMEOUT 60)
 
 if(MSUM_BUILD_CLI)

@@ -96,10 +96,11 @@ Command add_bench_command(CLI::App& app) {
       "ms_median and ms_min time the computation alone (parsing excluded, decomposition included);\n"
       "area is exact (p/q) in input units.\n"
       "Example: msum bench tests/data/cgal/bench/comb.dat:1 tests/data/cgal/bench/comb.dat:2 --repeat 9");
-  cmd->add_option("A", args->a, "First polygon file (P)")->required();
-  cmd->add_option("B", args->b, "Second polygon file (Q)")->required();
+  cmd->add_option("A", args->a, "First polygon file (P)")->required()->type_name("FILE");
+  cmd->add_option("B", args->b, "Second polygon file (Q)")->required()->type_name("FILE");
   add_method_options(*cmd, args->method);
   cmd->add_option("--repeat", args->repeat, "How many times to compute the sum")
+      ->type_name("K")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   add_input_options(*cmd, args->input);

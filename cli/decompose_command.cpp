@@ -90,14 +90,17 @@ Command add_decompose_command(CLI::App& app) {
       "Writes the pieces (default: dat, the piece count then each piece exactly) to stdout or -o FILE, and the\n"
       "piece count and metrics to stderr (to stdout when -o is given).\n"
       "Example: msum decompose comb.dat --method slab --direction 1,0 --format svg -o pieces.svg");
-  cmd->add_option("A", args->a, "Polygon file")->required();
-  cmd->add_option("--method", args->method, "Decomposition: " + decomposition_names())->required();
-  cmd->add_option("--direction", args->direction, "Chord direction DX,DY for the slab decomposition (default 0,1)");
+  cmd->add_option("A", args->a, "Polygon file")->required()->type_name("FILE");
+  cmd->add_option("--method", args->method, "Decomposition: " + decomposition_names())
+      ->required()
+      ->type_name("NAME");
+  cmd->add_option("--direction", args->direction, "Chord direction DX,DY for the slab decomposition (default 0,1)")
+      ->type_name("DX,DY");
   cmd->add_option("--format", args->format,
                   "Output format: dat, json (exact, with metrics), wkt, geojson, svg "
                   "[default: from the -o extension, else dat]")
       ->check(CLI::IsMember({"dat", "wkt", "geojson", "json", "svg"}));
-  cmd->add_option("-o,--output", args->output, "Write the pieces to FILE instead of stdout");
+  cmd->add_option("-o,--output", args->output, "Write the pieces to FILE instead of stdout")->type_name("FILE");
   add_input_options(*cmd, args->input);
   return {cmd, [args] { return run_decompose(*args); }};
 }

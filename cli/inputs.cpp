@@ -12,11 +12,13 @@ void add_input_options(CLI::App& command, InputOptions& o) {
   o.scale_option = command.add_option("--scale", o.scale,
                                       "Multiply input coordinates by 10^K to put them on the integer grid "
                                       "(default: the smallest K that makes every coordinate exact)")
+                       ->type_name("K")
                        ->check(CLI::Range(0, 30));
   command.add_flag("--snap", o.snap,
                    "Round coordinates that are not exact at the chosen scale to the nearest grid point "
                    "(and report how far they moved) instead of failing with exit status 4");
   command.add_option("--feature", o.feature, "GeoJSON input: which feature of a FeatureCollection to read (0-based)")
+      ->type_name("N")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 }

@@ -76,11 +76,13 @@ void add_method_options(CLI::App& command, MethodOptions& o) {
       ->capture_default_str();
   auto* both = command.add_option("--decomposition", o.decomposition,
                                   "Convex decomposition of both inputs: " + decomposition_names() + " (default " +
-                                      std::string(msum::to_string(DecompositionOptions{}.method)) + ")");
-  auto* p = command.add_option("--decomposition-p", o.decomposition_p, "Convex decomposition of A only");
-  auto* q = command.add_option("--decomposition-q", o.decomposition_q, "Convex decomposition of B only");
+                                      std::string(msum::to_string(DecompositionOptions{}.method)) + ")")
+                   ->type_name("NAME");
+  auto* p = command.add_option("--decomposition-p", o.decomposition_p, "Convex decomposition of A only")->type_name("NAME");
+  auto* q = command.add_option("--decomposition-q", o.decomposition_q, "Convex decomposition of B only")->type_name("NAME");
   both->excludes(p)->excludes(q);
-  command.add_option("--direction", o.direction, "Chord direction DX,DY for the slab decomposition (default 0,1)");
+  command.add_option("--direction", o.direction, "Chord direction DX,DY for the slab decomposition (default 0,1)")
+      ->type_name("DX,DY");
   command.add_option("--union", o.union_method, "How to take the union of the convex sums")
       ->check(CLI::IsMember(names_of(kUnionMethods)))
       ->capture_default_str();

@@ -90,17 +90,20 @@ Command add_sum_command(CLI::App& app) {
       "Input files: .dat (CGAL text format), .wkt, .geojson/.json; FILE:1 / FILE:2 select a polygon of a\n"
       "two-polygon .dat file. Both inputs are put on one common grid; output is in the units of the files.\n"
       "Example: msum sum robot.dat room.dat --format svg -o sum.svg");
-  cmd->add_option("A", args->a, "First polygon file (P)")->required();
-  cmd->add_option("B", args->b, "Second polygon file (Q)")->required();
+  cmd->add_option("A", args->a, "First polygon file (P)")->required()->type_name("FILE");
+  cmd->add_option("B", args->b, "Second polygon file (Q)")->required()->type_name("FILE");
   add_method_options(*cmd, args->method);
   cmd->add_option("--format", args->format,
                   "Output format: dat (exact p/q), wkt, geojson (doubles, for viewing), json (exact, with "
                   "statistics), svg (picture) [default: from the -o extension, else dat]")
       ->check(CLI::IsMember({"dat", "wkt", "geojson", "json", "svg"}));
-  cmd->add_option("-o,--output", args->output, "Write the result to FILE instead of stdout (implies --summary)");
-  cmd->add_option("--svg", args->svg, "Also write an SVG picture of inputs, pieces, sum and arrangement to FILE");
+  cmd->add_option("-o,--output", args->output, "Write the result to FILE instead of stdout (and print the summary unless --no-summary)")
+      ->type_name("FILE");
+  cmd->add_option("--svg", args->svg, "Also write an SVG picture of inputs, pieces, sum and arrangement to FILE")
+      ->type_name("FILE");
   args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
-                                       "Print a human summary (sizes, exact area, stage times) on stderr");
+                                       "Print a human summary (sizes, exact area, stage times) on stderr "
+                                       "[default: only with -o]");
   add_input_options(*cmd, args->input);
   return {cmd, [args] { return run_sum(*args); }};
 }

@@ -74,10 +74,17 @@ std::optional<Error> check_duplicates(const Ring& ring) {
     }
   }
   if (best_second < n) {
-    return ring_error(ErrorCode::RepeatedVertex,
-                      "vertex " + std::to_string(best_second) + " repeats vertex " + std::to_string(best_first) +
-                          " " + point_text(ring[best_second]),
-                      best_second);
+    std::string message = "vertex " + std::to_string(best_second) + " repeats vertex " + std::to_string(best_first) +
+                          " " + point_text(ring[best_second]);
+    // Two apart (cyclically): the vertex between them is the tip of a zero-width spike.
+    std::size_t tip = n;
+    if (best_second - best_first == 2) tip = best_first + 1;
+    if (best_first + n - best_second == 2) tip = (best_second + 1) % n;
+    if (tip < n) {
+      message += ": vertex " + std::to_string(tip) + " " + point_text(ring[tip]) +
+                 " is the tip of a zero-width spike (the ring goes out to it and straight back)";
+    }
+    return ring_error(ErrorCode::RepeatedVertex, message, best_second);
   }
   return std::nullopt;
 }

@@ -103,6 +103,19 @@ TEST(PolygonFromRing, RepeatedVertexNamesBothIndices) {
   EXPECT_EQ(e.code, ErrorCode::RepeatedVertex);
   EXPECT_EQ(e.vertex, 5);
   EXPECT_TRUE(has(e.message, "vertex 5 repeats vertex 2")) << e.message;
+  EXPECT_FALSE(has(e.message, "spike")) << e.message;
+}
+
+TEST(PolygonFromRing, SpikeIsARepeatedVertexTwoApart) {
+  Error e = ring_error({{0, 0}, {4, 0}, {4, 4}, {6, 6}, {4, 4}, {0, 4}});
+  EXPECT_EQ(e.code, ErrorCode::RepeatedVertex);
+  EXPECT_EQ(e.vertex, 4);
+  EXPECT_TRUE(has(e.message, "vertex 4 repeats vertex 2 (4, 4): vertex 3 (6, 6) is the tip of a zero-width spike"))
+      << e.message;
+  // Across the seam: vertices 4 and 0 are equal and the last vertex is the tip.
+  Error g = ring_error({{4, 4}, {0, 4}, {0, 0}, {4, 0}, {4, 4}, {6, 6}});
+  EXPECT_EQ(g.code, ErrorCode::RepeatedVertex);
+  EXPECT_TRUE(has(g.message, "vertex 5 (6, 6) is the tip")) << g.message;
 }
 
 TEST(PolygonFromRing, ZeroAreaAllCollinear) {

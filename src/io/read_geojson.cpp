@@ -105,7 +105,7 @@ class GeoJsonReader {
   Result<ParsedInput> read(const Node& root) {
     ParsedInput out;
     out.file = file_;
-    if (auto e = read_object(root, "the top level", out)) return *e;
+    if (auto e = read_object(root, "$", out)) return *e;
     if (out.polygons.empty()) return fail("no polygon in the file", -1, -1, -1, ErrorCode::EmptyRing);
     return out;
   }
@@ -141,7 +141,7 @@ class GeoJsonReader {
                     -1, -1, -1, ErrorCode::Unsupported);
       }
       const Node& f = features->items[k];
-      std::string fpath = "features[" + std::to_string(k) + "]";
+      std::string fpath = path + ".features[" + std::to_string(k) + "]";
       if (auto e = expect(&f, Node::Kind::Object, fpath)) return e;
       const Node* ft = f.member("type");
       if (!ft || ft->kind != Node::Kind::String || ft->text != "Feature") {

@@ -81,7 +81,7 @@ TEST(ReadGeoJson, StringCoordinateNamesItsPath) {
   ASSERT_FALSE(in.ok());
   EXPECT_EQ(in.error().code, ErrorCode::Syntax);
   EXPECT_EQ(in.error().vertex, 2);
-  EXPECT_TRUE(has(in.error().message, "expected a number at the top level.coordinates[0][2][1], found a string"))
+  EXPECT_TRUE(has(in.error().message, "expected a number at $.coordinates[0][2][1], found a string"))
       << in.error().message;
 }
 

@@ -56,8 +56,8 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   const char* names[] = {"P", "Q"};
   for (std::size_t i = 0; i < s.specs.size() && i < 2; ++i)
     out << "  " << names[i] << "            " << s.specs[i] << ": " << describe_input(s.inputs->sets[i]) << '\n';
-  out << "  grid         10^" << s.inputs->grid.scale_exponent << " per input unit"
-      << (s.inputs->grid.snapped ? " (snapped)" : " (exact)") << '\n';
+  out << "  grid         scale 10^" << s.inputs->grid.scale_exponent
+      << (s.inputs->grid.snapped ? ", snapped" : ", exact") << '\n';
   out << "  method       " << describe_method(*s.options) << '\n';
   out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; "
       << count(st.convex_sums, "convex sum", "convex sums") << ", " << count(st.input_segments, "segment", "segments")
@@ -72,8 +72,8 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   out << "  time (ms)    read " << ms(s.ms_read) << ", decompose " << ms(st.ms_decompose) << ", convex sums "
       << ms(st.ms_convex_sums) << ", union " << ms(st.ms_union) << ", sum total " << ms(s.ms_sum) << ", write "
       << ms(s.ms_write) << '\n';
-  out << "  predicates   " << st.predicates_filtered << " filtered, " << st.predicates_exact << " exact, "
-      << st.constructions << " constructions\n";
+  out << "  predicates   " << st.predicates_filtered << " filtered, " << st.predicates_exact << " exact; "
+      << count(st.constructions, "construction", "constructions") << '\n';
 }
 
 }  // namespace msum::cli

@@ -132,6 +132,11 @@ std::vector<Case> hand_made_cases() {
   cases.push_back({"hole_touching_outer", {rect(0, 0, 10, 10), {{0, 5}, {4, 3}, {4, 7}}}});
   // Two holes touching each other at a vertex.
   cases.push_back({"holes_touching", {rect(0, 0, 12, 10), {{2, 2}, {6, 5}, {2, 8}}, {{6, 5}, {10, 2}, {10, 8}}}});
+  // A diamond hole touching the outer ring twice: the interior falls into two parts.
+  cases.push_back({"hole_touching_twice", {rect(0, 0, 10, 10), {{5, 0}, {8, 5}, {5, 10}, {2, 5}}}});
+  // A hole touching a reflex vertex of the outer ring.
+  cases.push_back({"hole_at_outer_reflex",
+                   {{{0, 0}, {10, 0}, {10, 10}, {6, 10}, {5, 6}, {4, 10}, {0, 10}}, {{5, 6}, {3, 3}, {7, 3}}}});
   cases.push_back({"big_comb", {comb(120)}});
   return cases;
 }
@@ -251,10 +256,22 @@ void check_decomposition(const PolygonWithHoles& polygon, const Decomposition& d
     }
   }
 
-  // Counts. Without holes every chord adds one piece; a hole's first chord adds none.
-  EXPECT_LE(d.pieces.size(), d.metrics.chords + 1);
-  if (!polygon.has_holes() && r == 0) {
-    EXPECT_EQ(d.pieces.size(), 1u);
+  // Counts. Without holes every chord adds one piece. With holes a hole's first chord adds none,
+  // but a point where two rings touch may split the region (one more piece per touch point).
+  if (!polygon.has_holes()) {
+    EXPECT_EQ(d.pieces.size(), d.metrics.chords + 1);
+  } else {
+    std::vector<RatRing> rings{to_rat_ring(polygon.outer().vertices())};
+    for (const Polygon& h : polygon.holes()) rings.push_back(to_rat_ring(h.vertices()));
+    std::size_t touches = 0;
+    for (std::size_t i = 1; i < rings.size(); ++i) {
+      for (const RatPoint& v : rings[i]) {
+        for (std::size_t j = 0; j < rings.size(); ++j) {
+          if (j != i && locate(rings[j], v) == Location::Boundary) ++touches;
+        }
+      }
+    }
+    EXPECT_LE(d.pieces.size(), d.metrics.chords + 1 + touches);
   }
   switch (method) {
     case DecompositionMethod::GreedyConvex:

@@ -22,6 +22,14 @@ printf '1\n4\n0 0\n3/4 0\n3/4 3/4\n0 3/4\n0\n' >"$TMP/half+quarter.dat"
 run sum "$TMP/half.dat" "$TMP/quarter.dat"; expect_rc 0 "decimal + rational squares"
 expect_out_file "$TMP/half+quarter.dat" "0.5-square + 1/4-square = 3/4-square, in input units"
 
+# --scale fixes the grid: a finer one gives the same result; one too coarse fails (4) unless --snap.
+run sum "$TMP/half.dat" "$TMP/quarter.dat" --scale 3; expect_rc 0 "--scale 3"
+expect_out_file "$TMP/half+quarter.dat" "--scale 3 gives the same result in input units"
+run sum "$TMP/half.dat" "$TMP/quarter.dat" --scale 1; expect_rc 4 "1/4 at --scale 1"
+expect_err "snap" "an inexact coordinate suggests --snap"
+run sum "$TMP/half.dat" "$TMP/quarter.dat" --scale 1 --snap; expect_rc 0 "--scale 1 --snap"
+expect_err "snapped to the grid of 1/10\^1 input units: 3 vertices moved" "--snap reports what moved"
+
 # An L shape (with a reflex vertex) plus a unit square: the same bytes from every decomposition.
 printf '6\n0 0\n2 0\n2 1\n1 1\n1 2\n0 2\n' >"$TMP/l.dat"
 printf '1\n6\n0 0\n3 0\n3 2\n2 2\n2 3\n0 3\n0\n' >"$TMP/l+a.dat"

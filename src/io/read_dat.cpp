@@ -4,8 +4,10 @@
 // Tokens are separated by any whitespace. A simple polygon is `n` then n vertices; a polygon
 // with holes continues with the hole count h and h rings (h may be absent at the end of the
 // file). With a selector K ("FILE:K") the file is read as simple polygons written back to back
-// (CGAL's benchmark files hold P then Q) and the K-th is taken.
+// (CGAL's benchmark files hold P then Q) and the K-th is taken. msum's own output (write_dat:
+// the polygon count, then each polygon with its hole count) is recognised as well.
 #include <cctype>
+#include <optional>
 #include <vector>
 
 #include "io/read_internal.hpp"
@@ -135,6 +137,32 @@ Result<std::vector<RatRing>> read_polygon_with_holes(DatReader& in) {
   return rings;
 }
 
+// msum's own .dat output (write_dat): the polygon count K >= 1, then K polygons with holes, each
+// with its hole count. Succeeds only when it consumes the whole file.
+Result<std::vector<std::vector<RatRing>>> read_polygon_list(DatReader& in) {
+  Result<std::size_t> k = in.read_count("the polygon count", -1, -1);
+  if (!k) return k.error();
+  if (k.value() == 0) return read_error("", "no polygons");
+  std::vector<std::vector<RatRing>> polygons;
+  for (std::size_t p = 0; p < k.value(); ++p) {
+    const int pi = static_cast<int>(p);
+    std::vector<RatRing> rings;
+    Result<RatRing> outer = in.read_ring(pi, 0);
+    if (!outer) return outer.error();
+    rings.push_back(std::move(outer).value());
+    Result<std::size_t> h = in.read_count("the hole count", pi, -1);
+    if (!h) return h.error();
+    for (std::size_t r = 1; r <= h.value(); ++r) {
+      Result<RatRing> hole = in.read_ring(pi, static_cast<int>(r));
+      if (!hole) return hole.error();
+      rings.push_back(std::move(hole).value());
+    }
+    polygons.push_back(std::move(rings));
+  }
+  if (!in.at_end()) return read_error("", "trailing tokens");
+  return polygons;
+}
+
 }  // namespace
 
 Result<ParsedInput> read_dat(std::string_view text, const std::string& file, int selector) {
@@ -172,21 +200,35 @@ Result<ParsedInput> read_dat(std::string_view text, const std::string& file, int
   const std::string hint =
       "; the file looks like two polygons written back to back (as CGAL's benchmark files are): select one with " +
       file + ":1 or " + file + ":2";
+  // CGAL's layout (one polygon with holes) is the input format; msum's own output (a polygon
+  // count first) is read too. A file that reads both ways is refused rather than guessed.
+  in.seek(0);
+  Result<std::vector<std::vector<RatRing>>> list = read_polygon_list(in);
   in.seek(0);
   Result<std::vector<RatRing>> rings = read_polygon_with_holes(in);
+  std::optional<Error> cgal_error;
   if (!rings) {
-    Error e = rings.error();
-    if (two_polygons) e.message += hint;
-    return e;
-  }
-  if (!in.at_end()) {
+    cgal_error = rings.error();
+    if (two_polygons) cgal_error->message += hint;
+  } else if (!in.at_end()) {
     std::string message = "unexpected '" + std::string(in.token().text) + "' after the last ring " +
                           in.where(in.pos()) + ": a .dat file holds one polygon with holes";
     if (two_polygons) message += hint;
-    return read_error(file, message);
+    cgal_error = read_error(file, message);
   }
-  out.polygons.push_back(std::move(rings).value());
-  return out;
+  if (!cgal_error && list) {
+    return read_error(file, "ambiguous: the file reads both as one polygon with holes (CGAL's layout) and as a count "
+                            "of polygons followed by them (msum's output)");
+  }
+  if (!cgal_error) {
+    out.polygons.push_back(std::move(rings).value());
+    return out;
+  }
+  if (list) {
+    out.polygons = std::move(list).value();
+    return out;
+  }
+  return *cgal_error;
 }
 
 }  // namespace msum::detail

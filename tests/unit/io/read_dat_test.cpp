@@ -131,6 +131,24 @@ TEST(ReadDat, MissingFile) {
   EXPECT_TRUE(has(in.error().describe(), "no-such-file.dat: cannot open")) << in.error().describe();
 }
 
+TEST(ReadDat, ReadsMsumOwnOutputWithAPolygonCount) {
+  RatPolygonWithHoles a{to_rat_ring({{0, 0}, {10, 0}, {10, 10}, {0, 10}}), {to_rat_ring({{2, 2}, {2, 4}, {4, 4}, {4, 2}})}};
+  RatPolygonWithHoles b{{RatPoint(mpq_class(20), mpq_class(0)), RatPoint(mpq_class(41, 2), mpq_class(0)),
+                         RatPoint(mpq_class(20), mpq_class(1, 3))},
+                        {}};
+  for (const std::vector<RatPolygonWithHoles>& set :
+       {std::vector<RatPolygonWithHoles>{a}, std::vector<RatPolygonWithHoles>{a, b}}) {
+    Result<ParsedInput> in = parse_polygon_text(write_dat(set), ".dat");
+    ASSERT_TRUE(in.ok()) << in.error().describe();
+    ASSERT_EQ(in.value().polygons.size(), set.size());
+    for (std::size_t p = 0; p < set.size(); ++p) {
+      ASSERT_EQ(in.value().polygons[p].size(), 1 + set[p].holes.size());
+      EXPECT_EQ(in.value().polygons[p][0], set[p].outer);
+      for (std::size_t h = 0; h < set[p].holes.size(); ++h) EXPECT_EQ(in.value().polygons[p][h + 1], set[p].holes[h]);
+    }
+  }
+}
+
 TEST(ReadDat, EmptyOuterRingIsEmptyRingNotACrash) {
   Error e = load_error(kData + "/bad/empty-outer-ring.dat");
   EXPECT_EQ(e.code, ErrorCode::EmptyRing);

@@ -12,7 +12,9 @@
 
 #include <compare>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
 
 namespace msum {
 
@@ -50,24 +52,36 @@ namespace detail {
 /// Integer coordinates below 2^kSmallBits in magnitude take the __int128 fast paths: an
 /// orientation then needs < 2^(2*37+1) and an intersection numerator < 2^114.
 inline constexpr int kSmallBits = 36;
+__extension__ typedef __int128 Int128;
 }  // namespace detail
 
 /// An exact rational point, with double approximations for the filters.
-/// Invariant: fx, fy are the values of x, y rounded toward zero (mpq_get_d), so
-/// |fx - x| <= 2^-52 |x| and likewise for y.
+///
+/// Three representations behind one value type, chosen at construction: small integers
+/// (|c| < 2^kSmallBits, held inline, no allocation), homogeneous __int128 triples X/W, Y/W (the
+/// crossings of two segments with small integer ends; reduced to lowest terms only when the exact
+/// value is asked for), and GMP rationals. Copies share the exact part (immutable once built).
+/// Invariant: |fx - x| <= 2^-51 |x| and likewise for y, unless !filterable() (a coordinate whose
+/// magnitude is below the normal double range); fx, fy are exact for small points.
 class RatPoint {
  public:
   RatPoint() = default;
   RatPoint(const Point& p);  // NOLINT(google-explicit-constructor): every grid point is a RatPoint
   RatPoint(mpq_class x, mpq_class y);
+  /// The point (x / w, y / w), w != 0; |x|, |y|, |w| < 2^126.
+  static RatPoint homogeneous(detail::Int128 x, detail::Int128 y, detail::Int128 w);
 
-  const mpq_class& x() const { return x_; }
-  const mpq_class& y() const { return y_; }
+  /// Exact coordinates (computed on first use for small and homogeneous points; not thread-safe).
+  const mpq_class& x() const;
+  const mpq_class& y() const;
   double fx() const { return fx_; }
   double fy() const { return fy_; }
-  bool is_integer() const { return x_.get_den() == 1 && y_.get_den() == 1; }
+  bool is_integer() const;
   /// Integer coordinates with |c| < 2^detail::kSmallBits: then ix(), iy() hold them.
   bool is_small() const { return small_; }
+  /// False when a coordinate is non-zero but below 2^-1022 in magnitude: the filters then defer
+  /// to the exact evaluation (the relative error bound of the doubles does not hold there).
+  bool filterable() const { return filterable_; }
   std::int64_t ix() const { return ix_; }
   std::int64_t iy() const { return iy_; }
   /// The grid point, if is_integer() and in int64 range; otherwise throws InternalError.
@@ -75,13 +89,17 @@ class RatPoint {
   /// "x y" with exact p/q coordinates, e.g. "7/2 -3".
   std::string to_string() const;
 
-  friend bool operator==(const RatPoint& a, const RatPoint& b) { return a.x_ == b.x_ && a.y_ == b.y_; }
+  friend bool operator==(const RatPoint& a, const RatPoint& b);
 
  private:
-  mpq_class x_, y_;
+  struct Exact;
+  const Exact& exact() const;
+
   double fx_ = 0, fy_ = 0;
   std::int64_t ix_ = 0, iy_ = 0;
   bool small_ = true;
+  bool filterable_ = true;
+  mutable std::shared_ptr<Exact> exact_;
 };
 
 RatPoint operator+(const RatPoint& a, const RatPoint& b);

@@ -23,11 +23,12 @@ namespace {
 struct Seg {
   std::uint32_t a, b;  // pool indices, a < b lexicographically
   std::int32_t w;
-  double xlo, xhi, ylo, yhi;  // enclosing box (each double bound moved one ulp outward)
+  double xlo, xhi, ylo, yhi;  // enclosing box, widened past the approximation error
 };
 
-double down(double v) { return std::nextafter(v, -INFINITY); }
-double up(double v) { return std::nextafter(v, INFINITY); }
+// RatPoint approximations are within 2^-50 relative of the exact value.
+double down(double v) { return v - std::fabs(v) * 0x1p-49 - 0x1p-1000; }
+double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 
 }  // namespace
 

@@ -10,17 +10,6 @@ namespace msum {
 namespace {
 
 __extension__ typedef __int128 i128;
-__extension__ typedef unsigned __int128 u128;
-
-mpz_class to_mpz(i128 v) {
-  bool neg = v < 0;
-  u128 m = neg ? -static_cast<u128>(v) : static_cast<u128>(v);
-  std::uint64_t words[2] = {static_cast<std::uint64_t>(m), static_cast<std::uint64_t>(m >> 64)};
-  mpz_class z;
-  mpz_import(z.get_mpz_t(), 2, -1, sizeof(std::uint64_t), 0, 0, words);
-  if (neg) z = -z;
-  return z;
-}
 
 // Small integer inputs (|c| < 2^36): denominators < 2^75 and numerators < 2^114, in __int128.
 RatPoint small_line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
@@ -32,9 +21,7 @@ RatPoint small_line_intersection(const RatPoint& a, const RatPoint& b, const Rat
   i128 t = acx * cdy - acy * cdx;  // p = a + (t / den) (b - a)
   i128 nx = static_cast<i128>(a.ix()) * den + t * abx;
   i128 ny = static_cast<i128>(a.iy()) * den + t * aby;
-  mpz_class zden = to_mpz(den);
-  mpq_class x(to_mpz(nx), zden), y(to_mpz(ny), zden);
-  return RatPoint(std::move(x), std::move(y));
+  return RatPoint::homogeneous(nx, ny, den);
 }
 
 }  // namespace

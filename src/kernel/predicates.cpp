@@ -15,20 +15,45 @@ namespace {
 __extension__ typedef __int128 i128;
 __extension__ typedef unsigned __int128 u128;
 
-// Unit roundoff u = 2^-53. Inputs carry relative error <= 2u (mpq_get_d truncates).
+// Unit roundoff u = 2^-53. Inputs carry relative error <= 4u (RatPoint's invariant).
 // orientation: det = (bx-ax)(cy-ay) - (by-ay)(cx-ax). With S = |ax|+|bx| etc., each difference
-// has absolute error <= 3.01u S, each product <= 7.1u S S', the final difference <= 8.2u M
+// has absolute error <= 5.01u S, each product <= 11.1u S S', the final difference <= 12.2u M
 // where M = (|ax|+|bx|)(|ay|+|cy|) + (|ay|+|by|)(|ax|+|cx|). We use 16u M = 2^-49 M.
 constexpr double kOrientBound = 0x1p-49;
-// Degree-1 comparisons: |fa - a| <= 2u|a|, and the subtraction adds u: decided when
+// Degree-1 comparisons: |fa - a| <= 4u|a|, and the subtraction adds u: decided when
 // |fa - fb| > 8u (|fa| + |fb|) = 2^-50 (|fa| + |fb|).
 constexpr double kCompareBound = 0x1p-50;
+// Below this, the products of the orientation and dot filters may have lost relative accuracy
+// to underflow: the filter then defers to the exact evaluation.
+constexpr double kMinFilterMagnitude = 0x1p-960;
 
+// Exact orientation by cross-multiplication on the numerators and (positive) denominators:
+// no gcd, scratch integers reused across calls.
 Sign exact_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   ++predicate_counters().exact;
-  mpq_class det = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-  return sign_of(det);
+  thread_local mpz_class n1x, d1x, n1y, d1y, n2x, d2x, n2y, d2y, t, l, r;
+  auto diff = [](const mpq_class& p, const mpq_class& q, mpz_class& num, mpz_class& den) {
+    // p - q = (pn qd - qn pd) / (pd qd)
+    mpz_mul(num.get_mpz_t(), p.get_num_mpz_t(), q.get_den_mpz_t());
+    mpz_mul(t.get_mpz_t(), q.get_num_mpz_t(), p.get_den_mpz_t());
+    mpz_sub(num.get_mpz_t(), num.get_mpz_t(), t.get_mpz_t());
+    mpz_mul(den.get_mpz_t(), p.get_den_mpz_t(), q.get_den_mpz_t());
+  };
+  diff(b.x(), a.x(), n1x, d1x);
+  diff(b.y(), a.y(), n1y, d1y);
+  diff(c.x(), a.x(), n2x, d2x);
+  diff(c.y(), a.y(), n2y, d2y);
+  // sign(n1x n2y / (d1x d2y) - n1y n2x / (d1y d2x))
+  mpz_mul(l.get_mpz_t(), n1x.get_mpz_t(), n2y.get_mpz_t());
+  mpz_mul(t.get_mpz_t(), d1y.get_mpz_t(), d2x.get_mpz_t());
+  mpz_mul(l.get_mpz_t(), l.get_mpz_t(), t.get_mpz_t());
+  mpz_mul(r.get_mpz_t(), n1y.get_mpz_t(), n2x.get_mpz_t());
+  mpz_mul(t.get_mpz_t(), d1x.get_mpz_t(), d2y.get_mpz_t());
+  mpz_mul(r.get_mpz_t(), r.get_mpz_t(), t.get_mpz_t());
+  return static_cast<Sign>(mpz_cmp(l.get_mpz_t(), r.get_mpz_t()) > 0 ? 1 : (mpz_cmp(l.get_mpz_t(), r.get_mpz_t()) < 0 ? -1 : 0));
 }
+
+bool same_point(const RatPoint& a, const RatPoint& b) { return a == b; }
 
 Sign small_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   // |coords| < 2^36: differences < 2^37, products < 2^74, difference < 2^75.
@@ -72,6 +97,9 @@ Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   const double m = (std::fabs(a.fx()) + std::fabs(b.fx())) * (std::fabs(a.fy()) + std::fabs(c.fy())) +
                    (std::fabs(a.fy()) + std::fabs(b.fy())) * (std::fabs(a.fx()) + std::fabs(c.fx()));
   const double bound = kOrientBound * m;
+  if (!(m >= kMinFilterMagnitude) || !a.filterable() || !b.filterable() || !c.filterable()) {
+    return exact_orientation(a, b, c);
+  }
   if (det > bound) {
     ++predicate_counters().filtered;
     return Sign::Positive;
@@ -79,6 +107,10 @@ Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   if (det < -bound) {
     ++predicate_counters().filtered;
     return Sign::Negative;
+  }
+  if (same_point(a, b) || same_point(a, c) || same_point(b, c)) {
+    ++predicate_counters().filtered;
+    return Sign::Zero;
   }
   return exact_orientation(a, b, c);
 }
@@ -109,11 +141,12 @@ Sign dot_sign(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   const double m = (std::fabs(a.fx()) + std::fabs(b.fx())) * (std::fabs(a.fx()) + std::fabs(c.fx())) +
                    (std::fabs(a.fy()) + std::fabs(b.fy())) * (std::fabs(a.fy()) + std::fabs(c.fy()));
   const double bound = kOrientBound * m;
-  if (dot > bound) {
+  const bool trusted = m >= kMinFilterMagnitude && a.filterable() && b.filterable() && c.filterable();
+  if (trusted && dot > bound) {
     ++predicate_counters().filtered;
     return Sign::Positive;
   }
-  if (dot < -bound) {
+  if (trusted && dot < -bound) {
     ++predicate_counters().filtered;
     return Sign::Negative;
   }

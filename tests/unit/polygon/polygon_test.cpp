@@ -2,10 +2,11 @@
 // Polygon and PolygonWithHoles: construction, validation errors per defect class, areas, orientation.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
+#include <set>
 
 #include "msum/polygon.hpp"
+#include "polygon/ring_geometry_internal.hpp"
 
 namespace msum {
 namespace {
@@ -175,8 +176,8 @@ TEST(PolygonFromRing, OutOfRange) {
   EXPECT_EQ(edge.value().area(), mpq_class(mpz_class(2) * kMaxAbsCoord * kMaxAbsCoord));
 }
 
-TEST(PolygonFromRing, LargeStarIsFast) {
-  // A 20000-vertex star: the sweep must not compare all pairs.
+TEST(PolygonFromRing, LargeStarValidates) {
+  // 20000 vertices: the sweep makes this quick (timings belong in bench/, not here).
   const int n = 20000;
   Ring ring;
   for (int i = 0; i < n; ++i) {
@@ -184,11 +185,41 @@ TEST(PolygonFromRing, LargeStarIsFast) {
     double r = i % 2 ? 1e6 : 5e5;
     ring.push_back({static_cast<Coord>(std::llround(r * std::cos(a))), static_cast<Coord>(std::llround(r * std::sin(a)))});
   }
-  auto t0 = std::chrono::steady_clock::now();
   Result<Polygon> p = Polygon::from_ring(ring);
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(p.ok()) << p.error().describe();
-  EXPECT_LT(ms, 5000.0);  // generous: only catches an all-pairs regression (n^2 = 4e8 tests)
+  EXPECT_TRUE(p.value().is_counter_clockwise());
+}
+
+TEST(PolygonEdgeSweep, VisitsExactlyTheBoxOverlappingPairs) {
+  // Seeded pseudo-random edges; compare with all pairs.
+  std::uint64_t seed = 12345;
+  auto next = [&seed](Coord m) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<Coord>((seed >> 33) % static_cast<std::uint64_t>(m));
+  };
+  std::vector<detail::SweepEdge> edges;
+  for (std::size_t i = 0; i < 300; ++i) {
+    Point a{next(1000), next(1000)};
+    Point b{a.x + next(80) - 40, a.y + next(80) - 40};
+    edges.push_back(detail::make_sweep_edge(static_cast<int>(i % 3), i, a, b));
+  }
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  detail::sweep_edge_pairs(edges, [&](const detail::SweepEdge& e, const detail::SweepEdge& f) {
+    EXPECT_TRUE(seen.insert({std::min(e.index, f.index), std::max(e.index, f.index)}).second) << "seed 12345";
+    return true;
+  });
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    for (std::size_t j = i + 1; j < edges.size(); ++j) {
+      const auto &e = edges[i], &f = edges[j];
+      bool overlap = e.xmin <= f.xmax && f.xmin <= e.xmax && e.ymin <= f.ymax && f.ymin <= e.ymax;
+      if (overlap) {
+        ++expected;
+        EXPECT_TRUE(seen.count({i, j})) << i << " " << j << " seed 12345";
+      }
+    }
+  }
+  EXPECT_EQ(seen.size(), expected);
 }
 
 TEST(PolygonWithHoles, SquareWithHoleStoresHoleClockwise) {

@@ -36,6 +36,8 @@ class Arrangement {
   const std::vector<Halfedge>& halfedges() const { return halfedges_; }
   std::uint32_t target(std::uint32_t h) const { return halfedges_[halfedges_[h].twin].origin; }
   std::size_t edge_count() const { return halfedges_.size() / 2; }
+  /// Vertices with at least one edge (points where all edges cancelled are left out).
+  std::size_t vertex_count() const { return connected_vertices_; }
   std::size_t bounded_face_count() const { return bounded_faces_; }
   std::size_t component_count() const { return components_; }
   /// Candidate pairs whose bounding boxes overlapped, and proper crossings constructed.
@@ -51,6 +53,7 @@ class Arrangement {
   std::vector<Halfedge> halfedges_;
   std::size_t bounded_faces_ = 0;
   std::size_t components_ = 0;
+  std::size_t connected_vertices_ = 0;
   std::size_t candidate_pairs_ = 0;
   std::size_t crossings_ = 0;
   // Outgoing halfedges of vertex v, counter-clockwise: out_[first_[v] .. first_[v + 1]).

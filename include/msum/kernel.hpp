@@ -118,10 +118,28 @@ Sign orientation(const Point& a, const Point& b, const Point& c);
 /// 2^-49 * M where M is the sum of the absolute products; exact fallback in GMP rationals.
 Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c);
 
-/// Sign(a.x - b.x), Sign(a.y - b.y), and lexicographic (x, then y). Degree 1.
-Sign compare_x(const RatPoint& a, const RatPoint& b);
-Sign compare_y(const RatPoint& a, const RatPoint& b);
-Sign compare_xy(const RatPoint& a, const RatPoint& b);
+namespace detail {
+Sign compare_x_filtered(const RatPoint& a, const RatPoint& b);
+Sign compare_y_filtered(const RatPoint& a, const RatPoint& b);
+}  // namespace detail
+
+/// Sign(a.x - b.x), Sign(a.y - b.y), and lexicographic (x, then y). Degree 1: exact on small
+/// integers, else a double filter with bound 2^-50 (|fa| + |fb|), else GMP.
+inline Sign compare_x(const RatPoint& a, const RatPoint& b) {
+  if (a.is_small() && b.is_small()) return sign_of(a.ix() - b.ix());
+  return detail::compare_x_filtered(a, b);
+}
+inline Sign compare_y(const RatPoint& a, const RatPoint& b) {
+  if (a.is_small() && b.is_small()) return sign_of(a.iy() - b.iy());
+  return detail::compare_y_filtered(a, b);
+}
+inline Sign compare_xy(const RatPoint& a, const RatPoint& b) {
+  if (a.is_small() && b.is_small()) {
+    return a.ix() != b.ix() ? sign_of(a.ix() - b.ix()) : sign_of(a.iy() - b.iy());
+  }
+  Sign s = compare_x(a, b);
+  return s != Sign::Zero ? s : compare_y(a, b);
+}
 
 /// Strict weak order for sorting and maps: lexicographic.
 struct RatPointLess {
@@ -178,6 +196,9 @@ struct PredicateCounters {
   std::uint64_t exact = 0;     ///< predicates that needed the exact fallback
   std::uint64_t constructions = 0;  ///< exact intersection points built
 };
-PredicateCounters& predicate_counters();
+namespace detail {
+inline PredicateCounters g_predicate_counters;
+}  // namespace detail
+inline PredicateCounters& predicate_counters() { return detail::g_predicate_counters; }
 
 }  // namespace msum

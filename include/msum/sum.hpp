@@ -23,7 +23,7 @@ struct SumOptions {
   SumMethod method = SumMethod::Auto;
   DecompositionOptions decomposition_p;
   DecompositionOptions decomposition_q;
-  UnionMethod union_method = UnionMethod::Arrangement;
+  UnionMethod union_method = UnionMethod::DivideConquer;  ///< fastest here; Arrangement is the paper's own
   bool keep_details = false;  ///< also return the pieces and the arrangement (for pictures)
 };
 
@@ -34,7 +34,8 @@ struct SumStats {
   std::size_t input_segments = 0;         ///< edges of all convex sums
   std::size_t arrangement_vertices = 0;
   std::size_t arrangement_edges = 0;
-  std::size_t arrangement_faces = 0;      ///< bounded face cycles
+  std::size_t arrangement_faces = 0;      ///< bounded face cycles (arrangement union only)
+  std::size_t union_merges = 0;           ///< arrangements built by divide-and-conquer / incremental union
   std::size_t output_vertices = 0;
   std::size_t holes = 0;
   double ms_decompose = 0;
@@ -62,5 +63,15 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
 /// of the covered region as canonical polygons with holes. Fills the arrangement fields of stats.
 std::vector<RatPolygonWithHoles> union_of_convex(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr,
                                                  std::vector<std::pair<RatPoint, RatPoint>>* edges = nullptr);
+
+/// The same set by divide and conquer: unite each half of the pieces recursively, then merge the
+/// two boundaries in one arrangement (paper Section 2, Remark 1). Stats report the largest
+/// arrangement built and the number of merges.
+std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr);
+
+/// The same set incrementally: pieces added one by one in a random order drawn from `seed`, each
+/// merged into the running union's boundary (the paper's incremental union algorithm).
+std::vector<RatPolygonWithHoles> union_incremental(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr,
+                                                   std::uint64_t seed = 1);
 
 }  // namespace msum

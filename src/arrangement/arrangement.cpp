@@ -43,6 +43,7 @@ Arrangement::Arrangement(const std::vector<WeightedSegment>& segments) {
     ++degree[se.v];
   }
   // Outgoing halfedges per vertex (CSR), sorted counter-clockwise by direction.
+  for (std::size_t v = 0; v < nv; ++v) connected_vertices_ += degree[v] > 0;
   std::vector<std::uint32_t> first(nv + 1, 0);
   for (std::size_t v = 0; v < nv; ++v) first[v + 1] = first[v] + degree[v];
   std::vector<std::uint32_t> out(2 * ne);

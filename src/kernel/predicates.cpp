@@ -115,20 +115,17 @@ Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   return exact_orientation(a, b, c);
 }
 
-Sign compare_x(const RatPoint& a, const RatPoint& b) {
-  if (a.is_small() && b.is_small()) return sign_of(a.ix() - b.ix());
+namespace detail {
+
+Sign compare_x_filtered(const RatPoint& a, const RatPoint& b) {
   return filtered_compare(a.fx(), b.fx(), [&] { return sign_of(cmp(a.x(), b.x())); });
 }
 
-Sign compare_y(const RatPoint& a, const RatPoint& b) {
-  if (a.is_small() && b.is_small()) return sign_of(a.iy() - b.iy());
+Sign compare_y_filtered(const RatPoint& a, const RatPoint& b) {
   return filtered_compare(a.fy(), b.fy(), [&] { return sign_of(cmp(a.y(), b.y())); });
 }
 
-Sign compare_xy(const RatPoint& a, const RatPoint& b) {
-  Sign s = compare_x(a, b);
-  return s != Sign::Zero ? s : compare_y(a, b);
-}
+}  // namespace detail
 
 Sign dot_sign(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   if (a.is_small() && b.is_small() && c.is_small()) {

@@ -134,9 +134,5 @@ RatPoint operator-(const RatPoint& a, const RatPoint& b) {
   return RatPoint(a.x() - b.x(), a.y() - b.y());
 }
 
-PredicateCounters& predicate_counters() {
-  static PredicateCounters counters;
-  return counters;
-}
 
 }  // namespace msum

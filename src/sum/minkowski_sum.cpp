@@ -16,11 +16,10 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options) {
   if (options.method == SumMethod::ReducedConvolution || options.method == SumMethod::FullConvolution) {
-    return Error{ErrorCode::Unsupported, "the convolution methods are not implemented yet; use --method decomposition"};
-  }
-  if (options.union_method != UnionMethod::Arrangement) {
-    return Error{ErrorCode::Unsupported,
-                 "only the arrangement union is implemented yet; use --union arrangement"};
+    Error e;
+    e.code = ErrorCode::Unsupported;
+    e.message = "the convolution methods are not implemented yet; use --method decomposition";
+    return e;
   }
   SumResult result;
   SumStats& stats = result.stats;
@@ -47,7 +46,17 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   stats.ms_convex_sums = ms_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);
+  switch (options.union_method) {
+    case UnionMethod::Arrangement:
+      result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);
+      break;
+    case UnionMethod::DivideConquer:
+      result.polygons = union_divide_conquer(sums, &stats);
+      break;
+    case UnionMethod::Incremental:
+      result.polygons = union_incremental(sums, &stats);
+      break;
+  }
   stats.ms_union = ms_since(t0);
 
   for (const RatPolygonWithHoles& poly : result.polygons) {

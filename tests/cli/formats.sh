@@ -30,8 +30,8 @@ PY
 run sum "$TMP/l.dat" "$TMP/half.dat" --format wkt; expect_rc 0 "wkt"
 grep -q "^MULTIPOLYGON (((0 0, 2.5 0, " "$TMP/out" || fail "wkt output: $(cat "$TMP/out")"
 
-run sum "$TMP/l.dat" "$TMP/half.dat" --format svg; expect_rc 0 "svg"
-python3 - "$TMP/out" <<'PY' || fail "svg output"
+run sum "$TMP/l.dat" "$TMP/half.dat" --format svg --union arrangement; expect_rc 0 "svg"
+python3 - "$TMP/out" <<'PY' || fail "svg output (the arrangement layer needs --union arrangement)"
 import sys, xml.etree.ElementTree as ET
 root = ET.parse(sys.argv[1]).getroot()
 ns = "{http://www.w3.org/2000/svg}"

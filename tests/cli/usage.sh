@@ -29,10 +29,9 @@ run sum "$A" "$B" --method reduced-convolution; expect_rc 2 "reduced convolution
 expect_err "not implemented" "reduced convolution says it is not implemented"
 run sum "$A" "$B" --method full-convolution; expect_rc 2 "full convolution (not built yet)"
 expect_err "not implemented" "full convolution says it is not implemented"
-run sum "$A" "$B" --union incremental; expect_rc 2 "incremental union (not built yet)"
-expect_err "implemented" "incremental union says it is not implemented"
-run sum "$A" "$B" --union divide-conquer; expect_rc 2 "divide-and-conquer union (not built yet)"
-expect_err "implemented" "divide-and-conquer union says it is not implemented"
+for u in arrangement incremental divide-conquer; do
+  run sum "$A" "$B" --union $u; expect_rc 0 "--union $u"
+done
 
 run sum "$TMP/missing.dat" "$B"; expect_rc 3 "missing input file"
 expect_err "cannot open" "missing file message"

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: Apache-2.0
+// Union of convex pieces by divide and conquer (paper Section 2, Remark 1) and incrementally.
+//
+// Divide and conquer: unite the two halves of the piece list recursively and merge their
+// boundaries in one arrangement; intersections inside either half's union are never built.
+// Incremental: add pieces one at a time to the running union, in a seeded random order (the
+// paper's incremental union algorithm). Both merge with the same exact arrangement as the
+// arrangement algorithm, on the boundary rings only.
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "msum/sum.hpp"
+#include "sum/union_rings.hpp"
+
+namespace msum {
+
+namespace {
+
+struct MergeStats {
+  std::size_t max_vertices = 0, max_edges = 0, merges = 0;
+  void note(std::size_t v, std::size_t e) {
+    max_vertices = std::max(max_vertices, v);
+    max_edges = std::max(max_edges, e);
+    ++merges;
+  }
+};
+
+struct Box {
+  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+};
+
+// A box enclosing the exact rings (approximations are within 2^-51 relative: widen by 2^-40).
+Box box_of(const std::vector<RatRing>& rings) {
+  Box b;
+  for (const RatRing& r : rings) {
+    for (const RatPoint& p : r) {
+      b.xlo = std::min(b.xlo, p.fx());
+      b.xhi = std::max(b.xhi, p.fx());
+      b.ylo = std::min(b.ylo, p.fy());
+      b.yhi = std::max(b.yhi, p.fy());
+    }
+  }
+  const double mx = (std::fabs(b.xlo) + std::fabs(b.xhi)) * 0x1p-40 + 0x1p-1000;
+  const double my = (std::fabs(b.ylo) + std::fabs(b.yhi)) * 0x1p-40 + 0x1p-1000;
+  return {b.xlo - mx, b.xhi + mx, b.ylo - my, b.yhi + my};
+}
+
+std::vector<RatRing> merge(std::vector<RatRing> a, std::vector<RatRing> b, MergeStats& ms) {
+  const Box ba = box_of(a), bb = box_of(b);
+  if (ba.xhi < bb.xlo || bb.xhi < ba.xlo || ba.yhi < bb.ylo || bb.yhi < ba.ylo) {
+    // Disjoint boxes: the union is both ring sets as they are.
+    for (RatRing& r : b) a.push_back(std::move(r));
+    return a;
+  }
+  std::vector<const RatRing*> all;
+  all.reserve(a.size() + b.size());
+  for (const RatRing& r : a) all.push_back(&r);
+  for (const RatRing& r : b) all.push_back(&r);
+  std::size_t v = 0, e = 0;
+  std::vector<RatRing> out = detail::union_rings(all, &v, &e);
+  ms.note(v, e);
+  return out;
+}
+
+// Below this many pieces, one arrangement of all of them is cheaper than more merges.
+constexpr std::size_t kLeafPieces = 8;
+
+std::vector<RatRing> unite(const std::vector<ConvexPiece>& pieces, std::size_t lo, std::size_t hi, MergeStats& ms) {
+  if (hi - lo <= kLeafPieces) {
+    std::vector<const RatRing*> group;
+    for (std::size_t i = lo; i < hi; ++i) group.push_back(&pieces[i]);
+    std::size_t v = 0, e = 0;
+    std::vector<RatRing> out = detail::union_rings(group, &v, &e);
+    ms.note(v, e);
+    return out;
+  }
+  const std::size_t mid = lo + (hi - lo) / 2;
+  return merge(unite(pieces, lo, mid, ms), unite(pieces, mid, hi, ms), ms);
+}
+
+void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const MergeStats& ms) {
+  if (!stats) return;
+  std::size_t total = 0;
+  for (const ConvexPiece& p : pieces) total += p.size();
+  stats->input_segments = total;
+  stats->arrangement_vertices = ms.max_vertices;
+  stats->arrangement_edges = ms.max_edges;
+  stats->arrangement_faces = 0;
+  stats->union_merges = ms.merges;
+}
+
+}  // namespace
+
+std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPiece>& pieces, SumStats* stats) {
+  if (pieces.empty()) return {};
+  MergeStats ms;
+  std::vector<RatRing> rings = unite(pieces, 0, pieces.size(), ms);
+  fill_stats(stats, pieces, ms);
+  return detail::assemble_polygons(std::move(rings));
+}
+
+std::vector<RatPolygonWithHoles> union_incremental(const std::vector<ConvexPiece>& pieces, SumStats* stats,
+                                                   std::uint64_t seed) {
+  if (pieces.empty()) return {};
+  std::vector<std::size_t> order(pieces.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
+  MergeStats ms;
+  std::vector<RatRing> current = detail::union_rings({&pieces[order[0]]});
+  for (std::size_t k = 1; k < order.size(); ++k) current = merge(std::move(current), {pieces[order[k]]}, ms);
+  fill_stats(stats, pieces, ms);
+  return detail::assemble_polygons(std::move(current));
+}
+
+}  // namespace msum

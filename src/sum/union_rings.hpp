@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: Apache-2.0
+// Private: the pieces shared by the union algorithms (rings through an arrangement, assembly).
+#pragma once
+
+#include <vector>
+
+#include "msum/arrangement.hpp"
+#include "msum/sum.hpp"
+
+namespace msum::detail {
+
+/// Boundary of the region covered by `rings` (each ring counts +1 inside when counter-clockwise,
+/// so polygons with clockwise holes count 1 inside and 0 in their holes), as rings with the
+/// interior on the left, collinear vertices removed. Fills `arrangement_size` with the vertex
+/// and edge counts of the arrangement it built.
+std::vector<RatRing> union_rings(const std::vector<const RatRing*>& rings, std::size_t* vertices = nullptr,
+                                 std::size_t* edges = nullptr);
+
+/// The boundary cycles of an arrangement as rings of points.
+std::vector<RatRing> boundary_rings(const Arrangement& arrangement);
+
+/// Counter-clockwise rings become outer boundaries and each clockwise ring a hole of the smallest
+/// outer ring that contains it; the result is canonical.
+std::vector<RatPolygonWithHoles> assemble_polygons(std::vector<RatRing> rings);
+
+}  // namespace msum::detail

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Names of error codes, the "file: polygon P, ring R, vertex V: message" form, InternalError.
+// Names of error codes, the "file: polygon P, ring R, vertex V: message" form, InternalError (kernel: MSUM_CHECK throws it).
 #include "msum/error.hpp"
 
 namespace msum {

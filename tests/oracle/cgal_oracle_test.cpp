@@ -38,6 +38,9 @@ struct PairSpec {
   Coord scale = gen::kDefaultScale;
 };
 
+/// gtest prints the parameter in test listings (and so in ctest names): the name is enough.
+void PrintTo(const PairSpec& s, std::ostream* os) { *os << s.name; }
+
 struct LoadedPair {
   std::string detail;  ///< how to reproduce (files, or families with seeds)
   PolygonSet p, q;
@@ -181,6 +184,7 @@ std::vector<MsumMethod> msum_methods() {
 }
 
 class CgalOracle : public ::testing::TestWithParam<PairSpec> {};
+class CgalStrategies : public ::testing::TestWithParam<PairSpec> {};
 
 TEST_P(CgalOracle, MsumEqualsCgalExactly) {
   const PairSpec& spec = GetParam();
@@ -240,9 +244,8 @@ TEST_P(CgalOracle, MsumEqualsCgalExactly) {
 /// CGAL's strategies against each other (no msum involved): where they disagree, the point
 /// oracle must find the wrong one. This checks the comparison and the adjudication machinery on
 /// real data, and documents CGAL 5.5's defects.
-TEST_P(CgalOracle, CgalStrategiesAgreeOrTheOracleFindsTheCulprit) {
+TEST_P(CgalStrategies, AgreeOrThePointOracleFindsTheCulprit) {
   const PairSpec& spec = GetParam();
-  if (spec.file_p.empty()) GTEST_SKIP() << "file pairs only (keeps the run short)";
   const LoadedPair pair = load(spec);
   SCOPED_TRACE("pair " + spec.name + ": " + pair.detail);
   const QRegion rp = region_of(pair.p), rq = region_of(pair.q);
@@ -351,6 +354,8 @@ std::string param_name(const ::testing::TestParamInfo<PairSpec>& info) { return 
 
 INSTANTIATE_TEST_SUITE_P(CgalData, CgalOracle, ::testing::ValuesIn(file_pairs()), param_name);
 INSTANTIATE_TEST_SUITE_P(Generated, CgalOracle, ::testing::ValuesIn(generated_pairs()), param_name);
+// CGAL against itself on the file pairs only (keeps the run short).
+INSTANTIATE_TEST_SUITE_P(CgalData, CgalStrategies, ::testing::ValuesIn(file_pairs()), param_name);
 
 }  // namespace
 }  // namespace msum::oracle

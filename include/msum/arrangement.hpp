@@ -9,6 +9,10 @@
 
 namespace msum {
 
+namespace detail {
+struct SplitResult;
+}  // namespace detail
+
 /// A directed input segment; `weight` is how much the coverage grows when crossing it from its
 /// right side to its left side (+1 for an edge of a counter-clockwise ring).
 struct WeightedSegment {
@@ -23,6 +27,9 @@ struct WeightedSegment {
 class Arrangement {
  public:
   explicit Arrangement(const std::vector<WeightedSegment>& segments);
+  /// The arrangement of closed rings, each edge with weight +1 in its direction (so a
+  /// counter-clockwise ring adds 1 inside and a clockwise ring subtracts 1).
+  explicit Arrangement(const std::vector<const std::vector<RatPoint>*>& rings);
 
   struct Halfedge {
     std::uint32_t origin;  ///< vertex index
@@ -49,6 +56,7 @@ class Arrangement {
   std::vector<std::vector<std::uint32_t>> boundary_cycles() const;
 
  private:
+  void build(detail::SplitResult&& split);
   std::vector<RatPoint> vertices_;
   std::vector<Halfedge> halfedges_;
   std::size_t bounded_faces_ = 0;

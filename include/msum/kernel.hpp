@@ -154,6 +154,13 @@ Sign dot_sign(const RatPoint& a, const RatPoint& b, const RatPoint& c);
 /// Both vectors must be non-zero. Degree 2 (a half-plane test, then an orientation).
 Sign compare_angle(const RatPoint& o, const RatPoint& a, const RatPoint& b);
 
+/// Sign of the cross product (a1 - a0) x (b1 - b0) of two vectors given by their ends, without
+/// constructing them. Degree 2; same filter as orientation.
+Sign cross_sign(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1);
+
+/// compare_angle for the vectors a1 - a0 and b1 - b0 (both non-zero), without constructing them.
+Sign compare_direction(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1);
+
 /// True when p lies on the closed segment [a, b] (a != b).
 bool on_segment(const RatPoint& p, const RatPoint& a, const RatPoint& b);
 

@@ -26,7 +26,38 @@ constexpr std::int32_t kUnset = INT32_MIN;
 }  // namespace
 
 Arrangement::Arrangement(const std::vector<WeightedSegment>& segments) {
-  detail::SplitResult split = detail::split_segments(segments);
+  std::vector<RatPoint> pool;
+  std::vector<detail::IndexedSegment> indexed;
+  pool.reserve(2 * segments.size());
+  indexed.reserve(segments.size());
+  for (const WeightedSegment& s : segments) {
+    const auto k = static_cast<std::uint32_t>(pool.size());
+    pool.push_back(s.source);
+    pool.push_back(s.target);
+    indexed.push_back({k, k + 1, s.weight});
+  }
+  build(detail::split_segments(std::move(pool), indexed));
+}
+
+Arrangement::Arrangement(const std::vector<const std::vector<RatPoint>*>& rings) {
+  std::vector<RatPoint> pool;
+  std::vector<detail::IndexedSegment> indexed;
+  std::size_t total = 0;
+  for (const auto* r : rings) total += r->size();
+  pool.reserve(total);
+  indexed.reserve(total);
+  for (const auto* r : rings) {
+    const auto first = static_cast<std::uint32_t>(pool.size());
+    const auto n = static_cast<std::uint32_t>(r->size());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      pool.push_back((*r)[i]);
+      indexed.push_back({first + i, first + (i + 1) % n, 1});
+    }
+  }
+  build(detail::split_segments(std::move(pool), indexed));
+}
+
+void Arrangement::build(detail::SplitResult&& split) {
   candidate_pairs_ = split.candidate_pairs;
   crossings_ = split.crossings;
   vertices_ = std::move(split.vertices);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Cuts weighted segments at all mutual intersections (paper Section 2, arrangement algorithm).
 //
-// Steps: (1) orient every segment from its lexicographically smaller endpoint and keep its
-// endpoints in a point pool; (2) sweep the segments in order of the left end of their bounding
+// Steps: (1) orient every segment from its lexicographically smaller endpoint (endpoints are
+// indices into a point pool); (2) sweep the segments in order of the left end of their bounding
 // box and test each pair whose boxes overlap exactly, recording on each segment the points that
 // split it: endpoints of the other segment (T-junctions, overlaps) without any construction,
 // and a constructed point only for a proper crossing; (3) sort the pool lexicographically and
@@ -32,43 +32,34 @@ double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 
 }  // namespace
 
-SplitResult split_segments(const std::vector<WeightedSegment>& input) {
+SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input) {
   SplitResult out;
-  std::vector<RatPoint> pool;
-  pool.reserve(2 * input.size());
   std::vector<Seg> segs;
   segs.reserve(input.size());
-  for (const WeightedSegment& s : input) {
+  for (const IndexedSegment& s : input) {
     if (s.weight == 0) continue;
-    Sign order = compare_xy(s.source, s.target);
+    const RatPoint &p = pool[s.source], &q = pool[s.target];
+    Sign order = compare_xy(p, q);
     if (order == Sign::Zero) continue;
-    bool forward = order == Sign::Negative;
-    const RatPoint& lo = forward ? s.source : s.target;
-    const RatPoint& hi = forward ? s.target : s.source;
+    const bool forward = order == Sign::Negative;
     Seg g;
-    g.a = static_cast<std::uint32_t>(pool.size());
-    pool.push_back(lo);
-    g.b = static_cast<std::uint32_t>(pool.size());
-    pool.push_back(hi);
+    g.a = forward ? s.source : s.target;
+    g.b = forward ? s.target : s.source;
     g.w = forward ? s.weight : -s.weight;
-    g.xlo = down(std::min(lo.fx(), hi.fx()));
-    g.xhi = up(std::max(lo.fx(), hi.fx()));
-    g.ylo = down(std::min(lo.fy(), hi.fy()));
-    g.yhi = up(std::max(lo.fy(), hi.fy()));
+    g.xlo = down(std::min(p.fx(), q.fx()));
+    g.xhi = up(std::max(p.fx(), q.fx()));
+    g.ylo = down(std::min(p.fy(), q.fy()));
+    g.yhi = up(std::max(p.fy(), q.fy()));
     segs.push_back(g);
   }
+  // Sweep order: by the left end of the box (segments stored in that order, for locality).
+  std::sort(segs.begin(), segs.end(), [](const Seg& s, const Seg& t) { return s.xlo < t.xlo; });
 
   // (segment, pool index) of every split point found on a segment's interior or ends.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> splits;
-  std::vector<std::uint32_t> order(segs.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return segs[i].xlo < segs[j].xlo; });
-
-  for (std::size_t oi = 0; oi < order.size(); ++oi) {
-    const std::uint32_t i = order[oi];
+  for (std::uint32_t i = 0; i < segs.size(); ++i) {
     const Seg& si = segs[i];
-    for (std::size_t oj = oi + 1; oj < order.size(); ++oj) {
-      const std::uint32_t j = order[oj];
+    for (std::uint32_t j = i + 1; j < segs.size(); ++j) {
       const Seg& sj = segs[j];
       if (sj.xlo > si.xhi) break;
       if (sj.ylo > si.yhi || sj.yhi < si.ylo) continue;

@@ -23,9 +23,15 @@ struct SplitResult {
   std::size_t crossings = 0;
 };
 
+/// A segment between two points of a pool, by index; weight as in WeightedSegment.
+struct IndexedSegment {
+  std::uint32_t source, target;
+  std::int32_t weight;
+};
+
 /// Finds every intersection among the segments (bounding-box sweep over x, then exact tests),
 /// splits the segments there, merges overlapping pieces by summing weights, and drops pieces
-/// whose weights cancel.
-SplitResult split_segments(const std::vector<WeightedSegment>& segments);
+/// whose weights cancel. `pool` holds the endpoints (it is consumed; repeats are allowed).
+SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& segments);
 
 }  // namespace msum::detail

@@ -167,6 +167,38 @@ Sign compare_angle(const RatPoint& o, const RatPoint& a, const RatPoint& b) {
   return -orientation(o, a, b);
 }
 
+Sign cross_sign(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {
+  if (a0.is_small() && a1.is_small() && b0.is_small() && b1.is_small()) {
+    ++predicate_counters().filtered;
+    i128 det = static_cast<i128>(a1.ix() - a0.ix()) * (b1.iy() - b0.iy()) -
+               static_cast<i128>(a1.iy() - a0.iy()) * (b1.ix() - b0.ix());
+    return sign_of(det);
+  }
+  const double det = (a1.fx() - a0.fx()) * (b1.fy() - b0.fy()) - (a1.fy() - a0.fy()) * (b1.fx() - b0.fx());
+  const double m = (std::fabs(a0.fx()) + std::fabs(a1.fx())) * (std::fabs(b0.fy()) + std::fabs(b1.fy())) +
+                   (std::fabs(a0.fy()) + std::fabs(a1.fy())) * (std::fabs(b0.fx()) + std::fabs(b1.fx()));
+  const double bound = kOrientBound * m;  // same analysis as orientation
+  const bool trusted = m >= kMinFilterMagnitude && a0.filterable() && a1.filterable() && b0.filterable() &&
+                       b1.filterable();
+  if (trusted && det > bound) {
+    ++predicate_counters().filtered;
+    return Sign::Positive;
+  }
+  if (trusted && det < -bound) {
+    ++predicate_counters().filtered;
+    return Sign::Negative;
+  }
+  ++predicate_counters().exact;
+  mpq_class e = (a1.x() - a0.x()) * (b1.y() - b0.y()) - (a1.y() - a0.y()) * (b1.x() - b0.x());
+  return sign_of(e);
+}
+
+Sign compare_direction(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {
+  bool ua = in_upper_half(a0, a1), ub = in_upper_half(b0, b1);
+  if (ua != ub) return ua ? Sign::Negative : Sign::Positive;
+  return -cross_sign(a0, a1, b0, b1);
+}
+
 bool on_segment(const RatPoint& p, const RatPoint& a, const RatPoint& b) {
   if (orientation(a, b, p) != Sign::Zero) return false;
   Sign s1 = compare_xy(a, p), s2 = compare_xy(p, b);

@@ -3,8 +3,8 @@
 //
 // Each piece is cleaned of repeated and collinear vertices and started at its lowest (then
 // leftmost) vertex, where its edge directions begin at angle >= 0 and increase to < 2 pi. The
-// two edge sequences are merged by angle (equal angles combined into one edge), and the sum's
-// vertices are the running sums from the sum of the two start vertices.
+// two edge sequences are merged by angle (equal angles advance both); each vertex of the sum is
+// the sum of the two current vertices, so only m + n points are constructed.
 #include <algorithm>
 
 #include "msum/error.hpp"
@@ -47,43 +47,27 @@ std::size_t lowest_vertex(const RatRing& r) {
   return best;
 }
 
-std::vector<RatPoint> edge_vectors(const RatRing& r, std::size_t start) {
-  std::vector<RatPoint> e;
-  e.reserve(r.size());
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    const RatPoint& p = r[(start + k) % r.size()];
-    const RatPoint& q = r[(start + k + 1) % r.size()];
-    e.push_back(q - p);
-  }
-  return e;
-}
-
 }  // namespace
 
 ConvexPiece convex_sum(const ConvexPiece& a_in, const ConvexPiece& b_in) {
   const RatRing a = strictly_convex(a_in), b = strictly_convex(b_in);
   MSUM_CHECK(a.size() >= 3 && b.size() >= 3);
   const std::size_t sa = lowest_vertex(a), sb = lowest_vertex(b);
-  const std::vector<RatPoint> ea = edge_vectors(a, sa), eb = edge_vectors(b, sb);
-  const RatPoint origin(Point{0, 0});
+  const std::size_t na = a.size(), nb = b.size();
   ConvexPiece out;
-  out.reserve(a.size() + b.size());
-  RatPoint cur = a[sa] + b[sb];
+  out.reserve(na + nb);
+  // Walk both boundaries from their lowest vertices; the sum's vertex is always a[i] + b[j].
   std::size_t i = 0, j = 0;
-  while (i < ea.size() || j < eb.size()) {
-    out.push_back(cur);
-    Sign s = i == ea.size() ? Sign::Positive
-             : j == eb.size() ? Sign::Negative
-                              : compare_angle(origin, ea[i], eb[j]);
-    if (s == Sign::Negative) {
-      cur = cur + ea[i++];
-    } else if (s == Sign::Positive) {
-      cur = cur + eb[j++];
-    } else {
-      cur = cur + ea[i++] + eb[j++];
-    }
+  while (i < na || j < nb) {
+    const RatPoint& ai = a[(sa + i) % na];
+    const RatPoint& bj = b[(sb + j) % nb];
+    out.push_back(ai + bj);
+    Sign s = i == na   ? Sign::Positive
+             : j == nb ? Sign::Negative
+                       : compare_direction(ai, a[(sa + i + 1) % na], bj, b[(sb + j + 1) % nb]);
+    if (s != Sign::Positive) ++i;
+    if (s != Sign::Negative) ++j;
   }
-  MSUM_CHECK(cur == out.front());
   // Start at the lexicographically smallest vertex.
   std::size_t best = 0;
   for (std::size_t k = 1; k < out.size(); ++k) {

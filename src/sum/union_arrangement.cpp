@@ -13,16 +13,15 @@ namespace msum {
 
 std::vector<RatPolygonWithHoles> union_of_convex(const std::vector<ConvexPiece>& pieces, SumStats* stats,
                                                  std::vector<std::pair<RatPoint, RatPoint>>* edges) {
-  std::vector<WeightedSegment> segments;
+  std::vector<const RatRing*> rings;
   std::size_t total = 0;
-  for (const ConvexPiece& p : pieces) total += p.size();
-  segments.reserve(total);
   for (const ConvexPiece& p : pieces) {
-    for (std::size_t i = 0; i < p.size(); ++i) segments.push_back({p[i], p[(i + 1) % p.size()], 1});
+    rings.push_back(&p);
+    total += p.size();
   }
-  Arrangement arr(segments);
+  Arrangement arr(rings);
   if (stats) {
-    stats->input_segments = segments.size();
+    stats->input_segments = total;
     stats->arrangement_vertices = arr.vertex_count();
     stats->arrangement_edges = arr.edge_count();
     stats->arrangement_faces = arr.bounded_face_count();

@@ -66,14 +66,7 @@ std::vector<RatRing> boundary_rings(const Arrangement& arrangement) {
 
 std::vector<RatRing> union_rings(const std::vector<const RatRing*>& rings, std::size_t* vertices,
                                  std::size_t* edges) {
-  std::vector<WeightedSegment> segments;
-  std::size_t total = 0;
-  for (const RatRing* r : rings) total += r->size();
-  segments.reserve(total);
-  for (const RatRing* r : rings) {
-    for (std::size_t i = 0; i < r->size(); ++i) segments.push_back({(*r)[i], (*r)[(i + 1) % r->size()], 1});
-  }
-  Arrangement arrangement(segments);
+  Arrangement arrangement(rings);
   if (vertices) *vertices = arrangement.vertex_count();
   if (edges) *edges = arrangement.edge_count();
   return boundary_rings(arrangement);

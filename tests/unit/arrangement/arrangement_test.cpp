@@ -180,7 +180,7 @@ TEST(Arrangement, RationalCrossingIsExact) {
 }
 
 TEST(Arrangement, EmptyInputHasNoCycles) {
-  Arrangement a({});
+  Arrangement a(std::vector<WeightedSegment>{});
   EXPECT_TRUE(a.boundary_cycles().empty());
   EXPECT_EQ(a.edge_count(), 0u);
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Google Benchmark suite: BM_MinkowskiSum/<method>/<family>/<n> over generated families and CGAL's pairs.
 //
+// <method> is the decomposition and the union: "slab-dc" (divide and conquer, the default),
+// "slab-arr" (one arrangement of all convex sums, the paper's), "slab-inc" (incremental).
 // Generated pairs sum family(n, seed 1) with family(max(2, n / 4), seed 2); CGAL's pairs are read
 // from tests/data/cgal with msum's readers (parsing excluded from the timings). Counters come from
 // SumStats of the last iteration: pieces, arrangement size, and predicate calls decided by the
@@ -30,11 +32,12 @@ bool any_holes(const PolygonSet& s) {
   return false;
 }
 
-void run_sum(benchmark::State& state, std::shared_ptr<const Input> in, DecompositionMethod method) {
+void run_sum(benchmark::State& state, std::shared_ptr<const Input> in, DecompositionMethod method, UnionMethod u) {
   SumOptions options;
   options.method = SumMethod::Decomposition;
   options.decomposition_p.method = method;
   options.decomposition_q.method = method;
+  options.union_method = u;
   SumStats stats;
   for (auto _ : state) {
     Result<SumResult> r = minkowski_sum(in->p, in->q, options);
@@ -58,11 +61,15 @@ void run_sum(benchmark::State& state, std::shared_ptr<const Input> in, Decomposi
 }
 
 void register_pair(const std::string& family, std::size_t n, std::shared_ptr<const Input> in) {
+  const std::pair<UnionMethod, const char*> unions[] = {
+      {UnionMethod::DivideConquer, "dc"}, {UnionMethod::Arrangement, "arr"}, {UnionMethod::Incremental, "inc"}};
   for (DecompositionMethod m : all_decomposition_methods()) {
     if (m == DecompositionMethod::GreedyConvex && in->holes) continue;
-    const std::string name =
-        "BM_MinkowskiSum/" + std::string(to_string(m)) + "/" + family + "/" + std::to_string(n);
-    benchmark::RegisterBenchmark(name.c_str(), run_sum, in, m)->Unit(benchmark::kMillisecond);
+    for (const auto& [u, u_name] : unions) {
+      const std::string name = "BM_MinkowskiSum/" + std::string(to_string(m)) + "-" + u_name + "/" + family + "/" +
+                               std::to_string(n);
+      benchmark::RegisterBenchmark(name.c_str(), run_sum, in, m, u)->Unit(benchmark::kMillisecond);
+    }
   }
 }
 

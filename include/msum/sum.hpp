@@ -28,6 +28,7 @@ struct SumOptions {
 };
 
 struct SumStats {
+  std::size_t holes_filled = 0;           ///< input holes dropped as covered anyway (hole_filter.cpp)
   std::size_t pieces_p = 0;
   std::size_t pieces_q = 0;
   std::size_t convex_sums = 0;            ///< pairs P_i + Q_j summed

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "msum/sum.hpp"
+#include "sum/hole_filter.hpp"
 
 namespace msum {
 
@@ -26,9 +27,11 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   const PredicateCounters before = predicate_counters();
 
   auto t0 = std::chrono::steady_clock::now();
-  Result<Decomposition> dp = decompose(p, options.decomposition_p);
+  const PolygonSet p_filled = detail::fill_covered_holes(p, q, &stats.holes_filled);
+  const PolygonSet q_filled = detail::fill_covered_holes(q, p_filled, &stats.holes_filled);
+  Result<Decomposition> dp = decompose(p_filled, options.decomposition_p);
   if (!dp) return dp.error();
-  Result<Decomposition> dq = decompose(q, options.decomposition_q);
+  Result<Decomposition> dq = decompose(q_filled, options.decomposition_q);
   if (!dq) return dq.error();
   stats.ms_decompose = ms_since(t0);
   const std::vector<ConvexPiece>& pp = dp.value().pieces;

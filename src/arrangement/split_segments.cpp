@@ -64,6 +64,25 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
       if (sj.xlo > si.xhi) break;
       if (sj.ylo > si.yhi || sj.yhi < si.ylo) continue;
       ++out.candidate_pairs;
+      if (si.a == sj.a || si.a == sj.b || si.b == sj.a || si.b == sj.b) {
+        // A shared endpoint (consecutive ring edges): they meet only there unless collinear and
+        // pointing the same way, and then the nearer far end cuts the longer one.
+        const std::uint32_t shared = (si.a == sj.a || si.a == sj.b) ? si.a : si.b;
+        const std::uint32_t p = shared == si.a ? si.b : si.a;
+        const std::uint32_t q = shared == sj.a ? sj.b : sj.a;
+        if (p == q) continue;  // the same segment twice: merged later
+        const RatPoint &ps = pool[shared], &pp = pool[p], &pq = pool[q];
+        if (orientation(ps, pp, pq) != Sign::Zero || dot_sign(ps, pp, pq) != Sign::Positive) continue;
+        // Both run from the shared end in one direction: the lexicographic order along it.
+        const bool increasing = shared == si.a;  // from the smaller end towards larger points
+        const bool p_nearer = (compare_xy(pp, pq) == Sign::Negative) == increasing;
+        if (p_nearer) {
+          splits.emplace_back(j, p);
+        } else {
+          splits.emplace_back(i, q);
+        }
+        continue;
+      }
       const RatPoint &a = pool[si.a], &b = pool[si.b], &c = pool[sj.a], &d = pool[sj.b];
       const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
       if (o1 != Sign::Zero && o1 == o2) continue;

@@ -3,6 +3,9 @@
 //
 // Divide and conquer: unite the two halves of the piece list recursively and merge their
 // boundaries in one arrangement; intersections inside either half's union are never built.
+// Groups of at most kLeafPieces pieces go into one arrangement directly. The pipeline lists the
+// sums P_i + Q_j with j varying fastest, so neighbours in the list overlap (a Hilbert order of
+// the pieces was tried and was slower on fork and star).
 // Incremental: add pieces one at a time to the running union, in a seeded random order (the
 // paper's incremental union algorithm). Both merge with the same exact arrangement as the
 // arrangement algorithm, on the boundary rings only.
@@ -64,7 +67,7 @@ std::vector<RatRing> merge(std::vector<RatRing> a, std::vector<RatRing> b, Merge
 }
 
 // Below this many pieces, one arrangement of all of them is cheaper than more merges.
-constexpr std::size_t kLeafPieces = 8;
+constexpr std::size_t kLeafPieces = 4;
 
 std::vector<RatRing> unite(const std::vector<ConvexPiece>& pieces, std::size_t lo, std::size_t hi, MergeStats& ms) {
   if (hi - lo <= kLeafPieces) {

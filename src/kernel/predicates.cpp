@@ -117,12 +117,18 @@ Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
 
 namespace detail {
 
+// Canonical rationals: equality is a plain comparison of numerators and denominators, cheaper
+// than the cross-multiplication of mpq_cmp (equal values are what the filter cannot decide).
+Sign exact_compare(const mpq_class& x, const mpq_class& y) {
+  return mpq_equal(x.get_mpq_t(), y.get_mpq_t()) ? Sign::Zero : sign_of(cmp(x, y));
+}
+
 Sign compare_x_filtered(const RatPoint& a, const RatPoint& b) {
-  return filtered_compare(a.fx(), b.fx(), [&] { return sign_of(cmp(a.x(), b.x())); });
+  return filtered_compare(a.fx(), b.fx(), [&] { return exact_compare(a.x(), b.x()); });
 }
 
 Sign compare_y_filtered(const RatPoint& a, const RatPoint& b) {
-  return filtered_compare(a.fy(), b.fy(), [&] { return sign_of(cmp(a.y(), b.y())); });
+  return filtered_compare(a.fy(), b.fy(), [&] { return exact_compare(a.y(), b.y()); });
 }
 
 }  // namespace detail

@@ -56,6 +56,8 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   j["arrangement_vertices"] = s.arrangement_vertices;
   j["arrangement_edges"] = s.arrangement_edges;
   j["arrangement_faces"] = s.arrangement_faces;
+  j["union_merges"] = s.union_merges;
+  j["holes_filled"] = s.holes_filled;
   j["output_polygons"] = sum.size();
   j["output_vertices"] = s.output_vertices;
   j["holes"] = s.holes;

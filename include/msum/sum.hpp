@@ -35,7 +35,7 @@ struct SumStats {
   std::size_t input_segments = 0;         ///< edges of all convex sums
   std::size_t arrangement_vertices = 0;
   std::size_t arrangement_edges = 0;
-  std::size_t arrangement_faces = 0;      ///< bounded face cycles (arrangement union only)
+  std::size_t arrangement_faces = 0;      ///< bounded face cycles
   std::size_t union_merges = 0;           ///< arrangements built by divide-and-conquer / incremental union
   std::size_t output_vertices = 0;
   std::size_t holes = 0;
@@ -67,7 +67,7 @@ std::vector<RatPolygonWithHoles> union_of_convex(const std::vector<ConvexPiece>&
 
 /// The same set by divide and conquer: unite each half of the pieces recursively, then merge the
 /// two boundaries in one arrangement (paper Section 2, Remark 1). Stats report the largest
-/// arrangement built and the number of merges.
+/// arrangement built (arrangement_*) and the number built (union_merges).
 std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr);
 
 /// The same set incrementally: pieces added one by one in a random order drawn from `seed`, each

@@ -48,6 +48,8 @@ void append_stats(std::string& out, const SumStats& s) {
   field(out, "arrangement_vertices", s.arrangement_vertices);
   field(out, "arrangement_edges", s.arrangement_edges);
   field(out, "arrangement_faces", s.arrangement_faces);
+  field(out, "union_merges", s.union_merges);
+  field(out, "holes_filled", s.holes_filled);
   field(out, "output_vertices", s.output_vertices);
   field(out, "holes", s.holes);
   field(out, "ms_decompose", s.ms_decompose);

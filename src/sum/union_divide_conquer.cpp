@@ -20,11 +20,12 @@ namespace msum {
 
 namespace {
 
+// The largest arrangement built (by vertices) and how many were built.
 struct MergeStats {
-  std::size_t max_vertices = 0, max_edges = 0, merges = 0;
-  void note(std::size_t v, std::size_t e) {
-    max_vertices = std::max(max_vertices, v);
-    max_edges = std::max(max_edges, e);
+  detail::ArrangementSize largest;
+  std::size_t merges = 0;
+  void note(const detail::ArrangementSize& s) {
+    if (s.vertices > largest.vertices) largest = s;
     ++merges;
   }
 };
@@ -60,9 +61,9 @@ std::vector<RatRing> merge(std::vector<RatRing> a, std::vector<RatRing> b, Merge
   all.reserve(a.size() + b.size());
   for (const RatRing& r : a) all.push_back(&r);
   for (const RatRing& r : b) all.push_back(&r);
-  std::size_t v = 0, e = 0;
-  std::vector<RatRing> out = detail::union_rings(all, &v, &e);
-  ms.note(v, e);
+  detail::ArrangementSize size;
+  std::vector<RatRing> out = detail::union_rings(all, &size);
+  ms.note(size);
   return out;
 }
 
@@ -73,9 +74,9 @@ std::vector<RatRing> unite(const std::vector<ConvexPiece>& pieces, std::size_t l
   if (hi - lo <= kLeafPieces) {
     std::vector<const RatRing*> group;
     for (std::size_t i = lo; i < hi; ++i) group.push_back(&pieces[i]);
-    std::size_t v = 0, e = 0;
-    std::vector<RatRing> out = detail::union_rings(group, &v, &e);
-    ms.note(v, e);
+    detail::ArrangementSize size;
+    std::vector<RatRing> out = detail::union_rings(group, &size);
+    ms.note(size);
     return out;
   }
   const std::size_t mid = lo + (hi - lo) / 2;
@@ -87,9 +88,9 @@ void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const M
   std::size_t total = 0;
   for (const ConvexPiece& p : pieces) total += p.size();
   stats->input_segments = total;
-  stats->arrangement_vertices = ms.max_vertices;
-  stats->arrangement_edges = ms.max_edges;
-  stats->arrangement_faces = 0;
+  stats->arrangement_vertices = ms.largest.vertices;
+  stats->arrangement_edges = ms.largest.edges;
+  stats->arrangement_faces = ms.largest.faces;
   stats->union_merges = ms.merges;
 }
 

@@ -64,11 +64,9 @@ std::vector<RatRing> boundary_rings(const Arrangement& arrangement) {
   return rings;
 }
 
-std::vector<RatRing> union_rings(const std::vector<const RatRing*>& rings, std::size_t* vertices,
-                                 std::size_t* edges) {
+std::vector<RatRing> union_rings(const std::vector<const RatRing*>& rings, ArrangementSize* size) {
   Arrangement arrangement(rings);
-  if (vertices) *vertices = arrangement.vertex_count();
-  if (edges) *edges = arrangement.edge_count();
+  if (size) *size = {arrangement.vertex_count(), arrangement.edge_count(), arrangement.bounded_face_count()};
   return boundary_rings(arrangement);
 }
 

@@ -11,10 +11,11 @@ namespace msum::detail {
 
 /// Boundary of the region covered by `rings` (each ring counts +1 inside when counter-clockwise,
 /// so polygons with clockwise holes count 1 inside and 0 in their holes), as rings with the
-/// interior on the left, collinear vertices removed. Fills `arrangement_size` with the vertex
-/// and edge counts of the arrangement it built.
-std::vector<RatRing> union_rings(const std::vector<const RatRing*>& rings, std::size_t* vertices = nullptr,
-                                 std::size_t* edges = nullptr);
+/// interior on the left, collinear vertices removed. Reports the size of the arrangement it built.
+struct ArrangementSize {
+  std::size_t vertices = 0, edges = 0, faces = 0;
+};
+std::vector<RatRing> union_rings(const std::vector<const RatRing*>& rings, ArrangementSize* size = nullptr);
 
 /// The boundary cycles of an arrangement as rings of points.
 std::vector<RatRing> boundary_rings(const Arrangement& arrangement);

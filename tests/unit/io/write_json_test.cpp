@@ -32,6 +32,8 @@ TEST(WriteJson, EmptySetWithStatsListsEveryField) {
   s.arrangement_vertices = 8;
   s.arrangement_edges = 9;
   s.arrangement_faces = 3;
+  s.union_merges = 5;
+  s.holes_filled = 1;
   s.output_vertices = 6;
   s.holes = 0;
   s.ms_decompose = 0.5;
@@ -52,6 +54,8 @@ TEST(WriteJson, EmptySetWithStatsListsEveryField) {
             "    \"arrangement_vertices\": 8,\n"
             "    \"arrangement_edges\": 9,\n"
             "    \"arrangement_faces\": 3,\n"
+            "    \"union_merges\": 5,\n"
+            "    \"holes_filled\": 1,\n"
             "    \"output_vertices\": 6,\n"
             "    \"holes\": 0,\n"
             "    \"ms_decompose\": 0.5,\n"

@@ -68,6 +68,9 @@ class RatPoint {
   RatPoint() = default;
   RatPoint(const Point& p);  // NOLINT(google-explicit-constructor): every grid point is a RatPoint
   RatPoint(mpq_class x, mpq_class y);
+  /// Marks rationals already in lowest terms (results of GMP arithmetic): skips canonicalize.
+  struct Canonical {};
+  RatPoint(mpq_class x, mpq_class y, Canonical);
   /// The point (x / w, y / w), w != 0; |x|, |y|, |w| < 2^126.
   static RatPoint homogeneous(detail::Int128 x, detail::Int128 y, detail::Int128 w);
 

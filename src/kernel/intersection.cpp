@@ -34,7 +34,7 @@ RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint&
   mpq_class den = abx * cdy - aby * cdx;
   MSUM_CHECK(sgn(den) != 0);
   mpq_class t = ((c.x() - a.x()) * cdy - (c.y() - a.y()) * cdx) / den;
-  return RatPoint(a.x() + t * abx, a.y() + t * aby);
+  return RatPoint(a.x() + t * abx, a.y() + t * aby, RatPoint::Canonical{});
 }
 
 bool segments_intersect(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {

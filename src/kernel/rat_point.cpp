@@ -44,9 +44,9 @@ RatPoint::RatPoint(const Point& p)
   if (!small_) exact_ = std::make_shared<Exact>(Exact{mpq_class(p.x), mpq_class(p.y)});
 }
 
-RatPoint::RatPoint(mpq_class x, mpq_class y) {
-  x.canonicalize();
-  y.canonicalize();
+RatPoint::RatPoint(mpq_class x, mpq_class y) : RatPoint((x.canonicalize(), std::move(x)), (y.canonicalize(), std::move(y)), Canonical{}) {}
+
+RatPoint::RatPoint(mpq_class x, mpq_class y, Canonical) {
   fx_ = x.get_d();  // truncation: |error| < 2^-52 |x| in the normal range
   fy_ = y.get_d();
   auto normal = [](double f, const mpq_class& v) { return f == 0 ? sgn(v) == 0 : std::fabs(f) >= 0x1p-1022; };
@@ -126,12 +126,12 @@ bool operator==(const RatPoint& a, const RatPoint& b) {
 
 RatPoint operator+(const RatPoint& a, const RatPoint& b) {
   if (a.is_small() && b.is_small()) return RatPoint(Point{a.ix() + b.ix(), a.iy() + b.iy()});
-  return RatPoint(a.x() + b.x(), a.y() + b.y());
+  return RatPoint(a.x() + b.x(), a.y() + b.y(), RatPoint::Canonical{});
 }
 
 RatPoint operator-(const RatPoint& a, const RatPoint& b) {
   if (a.is_small() && b.is_small()) return RatPoint(Point{a.ix() - b.ix(), a.iy() - b.iy()});
-  return RatPoint(a.x() - b.x(), a.y() - b.y());
+  return RatPoint(a.x() - b.x(), a.y() - b.y(), RatPoint::Canonical{});
 }
 
 

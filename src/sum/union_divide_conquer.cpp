@@ -71,6 +71,7 @@ std::vector<RatRing> merge(std::vector<RatRing> a, std::vector<RatRing> b, Merge
 constexpr std::size_t kLeafPieces = 4;
 
 std::vector<RatRing> unite(const std::vector<ConvexPiece>& pieces, std::size_t lo, std::size_t hi, MergeStats& ms) {
+  if (hi - lo == 1) return {pieces[lo]};  // a convex sum is already its own boundary
   if (hi - lo <= kLeafPieces) {
     std::vector<const RatRing*> group;
     for (std::size_t i = lo; i < hi; ++i) group.push_back(&pieces[i]);

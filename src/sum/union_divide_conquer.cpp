@@ -30,29 +30,8 @@ struct MergeStats {
   }
 };
 
-struct Box {
-  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
-};
-
-// A box enclosing the exact rings (approximations are within 2^-51 relative: widen by 2^-40).
-Box box_of(const std::vector<RatRing>& rings) {
-  Box b;
-  for (const RatRing& r : rings) {
-    for (const RatPoint& p : r) {
-      b.xlo = std::min(b.xlo, p.fx());
-      b.xhi = std::max(b.xhi, p.fx());
-      b.ylo = std::min(b.ylo, p.fy());
-      b.yhi = std::max(b.yhi, p.fy());
-    }
-  }
-  const double mx = (std::fabs(b.xlo) + std::fabs(b.xhi)) * 0x1p-40 + 0x1p-1000;
-  const double my = (std::fabs(b.ylo) + std::fabs(b.yhi)) * 0x1p-40 + 0x1p-1000;
-  return {b.xlo - mx, b.xhi + mx, b.ylo - my, b.yhi + my};
-}
-
 std::vector<RatRing> merge(std::vector<RatRing> a, std::vector<RatRing> b, MergeStats& ms) {
-  const Box ba = box_of(a), bb = box_of(b);
-  if (ba.xhi < bb.xlo || bb.xhi < ba.xlo || ba.yhi < bb.ylo || bb.yhi < ba.ylo) {
+  if (detail::box_of(a).disjoint(detail::box_of(b))) {
     // Disjoint boxes: the union is both ring sets as they are.
     for (RatRing& r : b) a.push_back(std::move(r));
     return a;

@@ -14,25 +14,6 @@ namespace msum::detail {
 
 namespace {
 
-struct Box {
-  double xlo, xhi, ylo, yhi;
-  bool contains(double x, double y) const { return x >= xlo && x <= xhi && y >= ylo && y <= yhi; }
-};
-
-Box box_of(const RatRing& r) {
-  Box b{r[0].fx(), r[0].fx(), r[0].fy(), r[0].fy()};
-  for (const RatPoint& p : r) {
-    b.xlo = std::min(b.xlo, p.fx());
-    b.xhi = std::max(b.xhi, p.fx());
-    b.ylo = std::min(b.ylo, p.fy());
-    b.yhi = std::max(b.yhi, p.fy());
-  }
-  // Approximations are within 2^-51 relative: widen by a relative 2^-40.
-  const double mx = (std::fabs(b.xlo) + std::fabs(b.xhi)) * 0x1p-40 + 0x1p-1000;
-  const double my = (std::fabs(b.ylo) + std::fabs(b.yhi)) * 0x1p-40 + 0x1p-1000;
-  return {b.xlo - mx, b.xhi + mx, b.ylo - my, b.yhi + my};
-}
-
 // Drops vertices where the ring goes straight on (the arrangement keeps former split points).
 void drop_collinear(RatRing& ring) {
   RatRing out;
@@ -50,6 +31,34 @@ void drop_collinear(RatRing& ring) {
 }
 
 }  // namespace
+
+void Box::add(const RatRing& ring) {
+  for (const RatPoint& p : ring) {
+    xlo = std::min(xlo, p.fx());
+    xhi = std::max(xhi, p.fx());
+    ylo = std::min(ylo, p.fy());
+    yhi = std::max(yhi, p.fy());
+  }
+}
+
+Box Box::widened() const {
+  // Approximations are within 2^-51 relative of the exact values: widen by a relative 2^-40.
+  const double mx = (std::fabs(xlo) + std::fabs(xhi)) * 0x1p-40 + 0x1p-1000;
+  const double my = (std::fabs(ylo) + std::fabs(yhi)) * 0x1p-40 + 0x1p-1000;
+  return {xlo - mx, xhi + mx, ylo - my, yhi + my};
+}
+
+Box box_of(const RatRing& ring) {
+  Box b;
+  b.add(ring);
+  return b.widened();
+}
+
+Box box_of(const std::vector<RatRing>& rings) {
+  Box b;
+  for (const RatRing& r : rings) b.add(r);
+  return b.widened();
+}
 
 std::vector<RatRing> boundary_rings(const Arrangement& arrangement) {
   std::vector<RatRing> rings;

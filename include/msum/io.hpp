@@ -16,7 +16,7 @@ namespace msum {
 
 /// Polygons as read, before validation: exact rational rings, polygon -> rings (0 = outer).
 struct ParsedInput {
-  std::string file;  ///< the path as given (without a ":K" selector)
+  std::string file;  ///< the file as given, with its ":K" selector if any (names it in errors)
   std::vector<std::vector<RatRing>> polygons;
 };
 

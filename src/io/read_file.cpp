@@ -59,7 +59,8 @@ Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptio
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) return detail::read_error(path, "cannot read the file");
-  return dispatch(text.str(), path, path, selector, options);
+  // Messages name the polygon as given, selector included ("chain.dat:2").
+  return dispatch(text.str(), path, selector > 0 ? spec : path, selector, options);
 }
 
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,

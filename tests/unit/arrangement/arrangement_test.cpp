@@ -187,3 +187,41 @@ TEST(Arrangement, EmptyInputHasNoCycles) {
 
 }  // namespace
 }  // namespace msum
+
+namespace msum {
+namespace {
+
+// The ring constructor shares one pool index between consecutive edges and decides their meeting
+// without geometry; it must build the same arrangement as the segment constructor. Includes
+// rings with collinear vertices and a ring that folds back on itself (a spike: edges overlapping
+// at a shared index, the case the shared-index path must cut).
+TEST(Arrangement, RingAndSegmentInputsAgree) {
+  std::vector<std::vector<RatPoint>> rings = {
+      {Point{0, 0}, Point{2, 0}, Point{4, 0}, Point{4, 3}, Point{0, 3}},  // collinear (2,0)
+      {Point{1, -1}, Point{3, -1}, Point{3, 5}, Point{1, 5}},
+      {Point{5, 1}, Point{6, 1}, Point{6, 2}, Point{8, 2}, Point{6, 2}, Point{6, 4}, Point{5, 4}},  // spike to (8,2)
+      {RatPoint(mpq_class(1, 2), mpq_class(1, 3)), Point{7, 0}, RatPoint(mpq_class(13, 2), mpq_class(7, 3))},
+  };
+  std::vector<const std::vector<RatPoint>*> ptrs;
+  std::vector<WeightedSegment> segs;
+  for (const auto& r : rings) {
+    ptrs.push_back(&r);
+    for (std::size_t i = 0; i < r.size(); ++i) segs.push_back({r[i], r[(i + 1) % r.size()], 1});
+  }
+  Arrangement from_rings(ptrs), from_segments(segs);
+  ASSERT_EQ(from_rings.vertices().size(), from_segments.vertices().size());
+  for (std::size_t i = 0; i < from_rings.vertices().size(); ++i) {
+    EXPECT_EQ(from_rings.vertices()[i], from_segments.vertices()[i]);
+  }
+  EXPECT_EQ(from_rings.edge_count(), from_segments.edge_count());
+  EXPECT_EQ(cycles_of(from_rings), cycles_of(from_segments));
+  // The spike's two overlapping halves cancel: no edge from (6,2) to (8,2) remains.
+  for (std::size_t h = 0; h < from_rings.halfedges().size(); ++h) {
+    const RatPoint& a = from_rings.vertices()[from_rings.halfedges()[h].origin];
+    const RatPoint& b = from_rings.vertices()[from_rings.target(static_cast<std::uint32_t>(h))];
+    EXPECT_FALSE(a == RatPoint(Point{8, 2}) || b == RatPoint(Point{8, 2}));
+  }
+}
+
+}  // namespace
+}  // namespace msum

@@ -11,6 +11,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1")
+# -O2 for Release too: GCC 12 at -O3 warns falsely (-Wrestrict, GCC bug 105651) on string concatenation.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(MSUM_BUILD_TESTS "Build the unit and property tests" ON)
 option(MSUM_BUILD_CLI "Build the msum command-line tool" ON)

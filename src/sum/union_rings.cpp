@@ -2,8 +2,10 @@
 // Union building blocks: covered-region boundary of weighted rings, and rings to polygons.
 //
 // Assembly: counter-clockwise rings are outer boundaries and clockwise rings holes. Each hole
-// belongs to the smallest outer ring containing the midpoint of its first edge: rings never cross
-// and that midpoint lies on no other ring, so the outer rings containing it are nested.
+// belongs to the smallest outer ring containing a point of its boundary that lies on no other
+// ring (rings never cross, so the outer rings containing it are nested). Rings may touch at
+// points in the middle of an edge (collinear vertices are dropped), so the point is searched
+// for: regression tests/data/regress/island-touching-hole-at-edge-midpoint.geojson.
 #include <algorithm>
 #include <cmath>
 
@@ -94,14 +96,26 @@ std::vector<RatPolygonWithHoles> assemble_polygons(std::vector<RatRing> rings) {
     outer_box[i] = box_of(outers[i]);
   }
   for (RatRing& hole : holes) {
-    const RatPoint mid((hole[0].x() + hole[1].x()) / 2, (hole[0].y() + hole[1].y()) / 2);
+    // A point of the hole's boundary on no other ring: rings meet only at finitely many points,
+    // so some point a + (b - a) / k of some edge will do (usually the first midpoint).
     std::size_t best = outers.size();
-    for (std::size_t i = 0; i < outers.size(); ++i) {
-      if (!outer_box[i].contains(mid.fx(), mid.fy())) continue;
-      if (best != outers.size() && outer_area[i] >= outer_area[best]) continue;
-      Location loc = locate(outers[i], mid);
-      MSUM_CHECK(loc != Location::Boundary);
-      if (loc == Location::Inside) best = i;
+    bool placed = false;
+    for (int k = 2; !placed; ++k) {
+      MSUM_CHECK(k < 1000);
+      for (std::size_t e = 0; e < hole.size() && !placed; ++e) {
+        const RatPoint& a = hole[e];
+        const RatPoint& b = hole[(e + 1) % hole.size()];
+        const RatPoint sample(a.x() + (b.x() - a.x()) / k, a.y() + (b.y() - a.y()) / k);
+        best = outers.size();
+        bool on_a_ring = false;
+        for (std::size_t i = 0; i < outers.size() && !on_a_ring; ++i) {
+          if (!outer_box[i].contains(sample.fx(), sample.fy())) continue;
+          const Location loc = locate(outers[i], sample);
+          on_a_ring = loc == Location::Boundary;
+          if (loc == Location::Inside && (best == outers.size() || outer_area[i] < outer_area[best])) best = i;
+        }
+        placed = !on_a_ring;
+      }
     }
     MSUM_CHECK(best != outers.size());
     result[best].holes.push_back(std::move(hole));

@@ -62,8 +62,10 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
   bool end_array() override { return close(); }
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
     error = std::string(e.what()) + " (byte " + std::to_string(position) + ")";
+    number_overflow = e.id == 406;  // out_of_range.406: a number beyond double's range, e.g. 1e400
     return false;
   }
+  bool number_overflow = false;
 
  private:
   Node* place() {
@@ -83,7 +85,13 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
     return true;
   }
   // Only the innermost open container grows, so pointers to the open ones stay valid.
+  // GeoJSON needs about eight levels; the cap keeps the recursive tree (and its destructor) shallow.
+  static constexpr std::size_t kMaxDepth = 256;
   bool open(Node::Kind kind) {
+    if (stack_.size() >= kMaxDepth) {
+      error = "nesting deeper than " + std::to_string(kMaxDepth) + " levels";
+      return false;
+    }
     Node* n = place();
     n->kind = kind;
     stack_.push_back(n);
@@ -214,6 +222,10 @@ class GeoJsonReader {
 Result<ParsedInput> read_geojson(std::string_view text, const std::string& file, const ParseOptions& options) {
   TreeBuilder tree;
   bool ok = nlohmann::json::sax_parse(text.data(), text.data() + text.size(), &tree);
+  if (!ok && tree.number_overflow) {
+    return read_error(file, "a number is too large for the exact coordinate range: " + tree.error, -1, -1, -1,
+                      ErrorCode::OutOfRange);
+  }
   if (!ok) return read_error(file, "invalid JSON: " + tree.error);
   return GeoJsonReader(file, options).read(tree.root);
 }

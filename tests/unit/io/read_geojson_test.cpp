@@ -132,3 +132,28 @@ TEST(ReadGeoJson, ChileReadsButItsSpikeIsNamed) {
 
 }  // namespace
 }  // namespace msum
+
+namespace msum {
+namespace {
+
+// Regression: a deeply nested array was built into a recursive tree whose destructor overflowed
+// the stack (a 6 MB file of '[' segfaulted); nesting is now capped.
+TEST(ReadGeoJsonRegression, DeepNestingIsASyntaxErrorNotACrash) {
+  const std::size_t n = 100000;
+  const std::string text = std::string(n, '[') + std::string(n, ']');
+  Result<ParsedInput> r = parse_polygon_text(text, ".geojson", "deep.geojson");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Syntax);
+  EXPECT_NE(r.error().describe().find("nesting deeper"), std::string::npos) << r.error().describe();
+}
+
+// Regression: 1e400 is an exact number outside the range (exit 4), not malformed JSON (exit 3).
+TEST(ReadGeoJsonRegression, NumberBeyondDoubleRangeIsOutOfRange) {
+  Result<ParsedInput> r =
+      parse_polygon_text(R"({"type":"Polygon","coordinates":[[[0,0],[1e400,0],[0,1],[0,0]]]})", ".geojson", "big.geojson");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::OutOfRange);
+}
+
+}  // namespace
+}  // namespace msum

@@ -82,7 +82,7 @@ int run_bench(const BenchArgs& args) {
     Stopwatch clock;
     auto result = minkowski_sum(in.sets[0], in.sets[1], options.value());
     ms.push_back(clock.milliseconds());
-    if (!result) return report(result.error());
+    if (!result) return report(name_operand(result.error(), in));
     last = std::move(result).value();
   }
   std::cout << measurements(args, options.value(), in, ms, *last).dump() << '\n';

@@ -13,7 +13,7 @@ void add_input_options(CLI::App& command, InputOptions& o) {
                                       "Multiply input coordinates by 10^K to put them on the integer grid "
                                       "(default: the smallest K that makes every coordinate exact)")
                        ->type_name("K")
-                       ->check(CLI::Range(0, 30));
+                       ->check(CLI::Range(0, kMaxScaleExponent));
   command.add_flag("--snap", o.snap,
                    "Round coordinates that are not exact at the chosen scale to the nearest grid point "
                    "(and report how far they moved) instead of failing with exit status 4");
@@ -87,6 +87,14 @@ std::vector<std::pair<RatPoint, RatPoint>> to_input_units(const std::vector<std:
     out.emplace_back(both[0], both[1]);
   }
   return out;
+}
+
+Error name_operand(Error error, const Inputs& inputs) {
+  if (inputs.parsed.size() == 2) {
+    if (error.file == "P") error.file = inputs.parsed[0].file;
+    else if (error.file == "Q") error.file = inputs.parsed[1].file;
+  }
+  return error;
 }
 
 }  // namespace msum::cli

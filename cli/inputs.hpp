@@ -30,6 +30,9 @@ struct Inputs {
 /// Reads every spec, chooses ONE grid for all of them and validates. Errors name the file.
 Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& options);
 
+/// An error of minkowski_sum about operand "P" or "Q", renamed after that input's file.
+Error name_operand(Error error, const Inputs& inputs);
+
 /// With --snap: tells on stderr how far snapping moved the input.
 void report_snapping(const Inputs& inputs);
 

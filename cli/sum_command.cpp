@@ -63,7 +63,7 @@ int run_sum(const SumArgs& args) {
   Stopwatch sum_clock;
   auto result = minkowski_sum(in.sets[0], in.sets[1], sum_options);
   double ms_sum = sum_clock.milliseconds();
-  if (!result) return report(result.error());
+  if (!result) return report(name_operand(result.error(), in));
   const SumResult& r = result.value();
 
   Stopwatch write_clock;

@@ -33,6 +33,11 @@ Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptio
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,
                                        const std::string& file_name = "<input>");
 
+/// Largest power of ten --scale accepts (10^18 x |c| must still fit kMaxAbsCoord to be usable),
+/// and the largest one chosen automatically.
+inline constexpr int kMaxScaleExponent = 18;
+inline constexpr int kMaxAutoScaleExponent = 9;
+
 struct GridOptions {
   std::optional<int> scale_exponent;  ///< --scale: multiply by 10^k; chosen automatically if unset
   bool snap = false;                  ///< --snap: round to the grid instead of failing

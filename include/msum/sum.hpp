@@ -56,7 +56,8 @@ struct SumResult {
 };
 
 /// P + Q for closed polygonal sets. Method Auto currently means Decomposition. Errors:
-/// Unsupported for a method not built yet or a decomposition that cannot take an input.
+/// Unsupported for a method not built yet or a decomposition that cannot take an input; an error
+/// about one operand has Error::file "P" or "Q".
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options = {});
 
 /// The union of convex pieces (each counter-clockwise), by the arrangement algorithm: build the

@@ -13,8 +13,8 @@ namespace msum {
 
 namespace {
 
-constexpr int kMaxAutoExponent = 9;
-constexpr int kMaxExplicitExponent = 18;
+constexpr int kMaxAutoExponent = kMaxAutoScaleExponent;
+constexpr int kMaxExplicitExponent = kMaxScaleExponent;
 
 mpz_class power_of_ten(int k) {
   mpz_class p;
@@ -158,8 +158,9 @@ Result<GridMapping> choose_grid(const std::vector<const ParsedInput*>& inputs, c
       return m;
     }
     if (!options.snap) {
-      return out_of_range(need, " (scale 10^" + std::to_string(need) +
-                                    " is what makes every coordinate exact; --snap would choose a coarser grid)");
+      return out_of_range(need, need == 0 ? std::string()
+                                          : " (scale 10^" + std::to_string(need) +
+                                                " is what makes every coordinate exact; --snap would choose a coarser grid)");
     }
   } else if (!options.snap) {
     if (hopeless) {

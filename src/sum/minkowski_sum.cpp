@@ -29,10 +29,15 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   auto t0 = std::chrono::steady_clock::now();
   const PolygonSet p_filled = detail::fill_covered_holes(p, q, &stats.holes_filled);
   const PolygonSet q_filled = detail::fill_covered_holes(q, p_filled, &stats.holes_filled);
+  // An operand's error names it ("P" or "Q") for the caller to replace with a file name.
+  auto naming = [](Error e, const char* operand) {
+    if (e.file.empty()) e.file = operand;
+    return e;
+  };
   Result<Decomposition> dp = decompose(p_filled, options.decomposition_p);
-  if (!dp) return dp.error();
+  if (!dp) return naming(dp.error(), "P");
   Result<Decomposition> dq = decompose(q_filled, options.decomposition_q);
-  if (!dq) return dq.error();
+  if (!dq) return naming(dq.error(), "Q");
   stats.ms_decompose = ms_since(t0);
   const std::vector<ConvexPiece>& pp = dp.value().pieces;
   const std::vector<ConvexPiece>& pq = dq.value().pieces;

@@ -109,10 +109,11 @@ RatPoint operator+(const RatPoint& a, const RatPoint& b);
 RatPoint operator-(const RatPoint& a, const RatPoint& b);
 
 // ---- Predicates on grid points -------------------------------------------------------------
-// Inputs are sums of at most two input points: |c| < 2^32.
 
 /// Sign of the cross product (b - a) x (c - a): Positive when a, b, c turn left (counter-clockwise).
-/// Degree 2; differences < 2^33, products < 2^66, result < 2^67: exact in __int128.
+/// Degree 2 in __int128: for |c| < 2^b, differences < 2^(b+1) and the result < 2^(2b+3), exact
+/// for b <= 61. Inputs here are input points (b = 31), their sums (b = 32) and the integer points
+/// of the decompositions (apex + direction, below 5 * 2^31).
 Sign orientation(const Point& a, const Point& b, const Point& c);
 
 // ---- Predicates on rational points (filtered, exact fallback) ------------------------------

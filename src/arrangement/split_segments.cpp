@@ -26,7 +26,7 @@ struct Seg {
   double xlo, xhi, ylo, yhi;  // enclosing box, widened past the approximation error
 };
 
-// RatPoint approximations are within 2^-50 relative of the exact value.
+// RatPoint approximations are within 2^-51 relative of the exact value (2^-49 leaves room).
 double down(double v) { return v - std::fabs(v) * 0x1p-49 - 0x1p-1000; }
 double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 

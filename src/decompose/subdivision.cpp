@@ -104,8 +104,6 @@ class Subdivision {
     return result;
   }
 
-  std::size_t edge_count() const { return edges_.size(); }
-
  private:
   void add_piece(std::uint32_t u, std::uint32_t v, bool chord) {
     const auto key = std::minmax(u, v);

@@ -91,6 +91,12 @@ struct RatPolygonWithHoles {
   friend bool operator==(const RatPolygonWithHoles&, const RatPolygonWithHoles&) = default;
 };
 
+/// The ring without repeated consecutive vertices and without vertices where it goes straight
+/// on, in one pass (exact for rings without spikes: a run of straight vertices and the two corners
+/// flanking it lie on one line). Returns the de-duplicated ring unchanged if fewer than three
+/// vertices would remain.
+RatRing without_straight_vertices(const RatRing& ring);
+
 RatRing to_rat_ring(const Ring& ring);
 RatPolygonWithHoles to_rat(const PolygonWithHoles& polygon);
 

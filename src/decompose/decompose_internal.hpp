@@ -69,9 +69,6 @@ RatPoint shoot_ray(const RatPoint& from, const RatPoint& toward, const std::vect
 /// region on its left (counter-clockwise), collinear vertices removed.
 std::vector<RatRing> trace_faces(const std::vector<Segment>& boundary, const std::vector<Segment>& chords);
 
-/// Removes consecutive duplicates and vertices collinear with their neighbours (exact).
-RatRing without_collinear(const RatRing& ring);
-
 /// True when the ring is a counter-clockwise convex polygon of positive area: at least three
 /// vertices, no right turn, and its edge directions go around exactly once.
 bool is_convex_ccw(const RatRing& ring);

@@ -71,7 +71,7 @@ class GreedySplitter {
         RatRing piece;
         piece.reserve(m);
         for (std::uint32_t i : poly) piece.emplace_back(p_[i]);
-        out.pieces.push_back(without_collinear(piece));
+        out.pieces.push_back(without_straight_vertices(piece));
         continue;
       }
       const std::size_t j = choose_diagonal(poly, k);

@@ -93,7 +93,7 @@ Result<Decomposition> decompose(const PolygonWithHoles& polygon, const Decomposi
     // Convex already: the polygon itself is the only piece.
     RatRing ring;
     for (const Point& p : polygon.outer().vertices()) ring.emplace_back(p);
-    result.pieces.push_back(decompose_detail::without_collinear(ring));
+    result.pieces.push_back(without_straight_vertices(ring));
   } else {
     MethodOutput out;
     switch (options.method) {

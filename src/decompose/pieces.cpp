@@ -10,26 +10,6 @@
 
 namespace msum::decompose_detail {
 
-RatRing without_collinear(const RatRing& ring) {
-  RatRing distinct;
-  distinct.reserve(ring.size());
-  for (const RatPoint& p : ring) {
-    if (distinct.empty() || !(distinct.back() == p)) distinct.push_back(p);
-  }
-  while (distinct.size() > 1 && distinct.front() == distinct.back()) distinct.pop_back();
-  const std::size_t n = distinct.size();
-  if (n < 3) return distinct;
-  // One pass suffices without spikes: a run of straight vertices and the two corners that flank
-  // it lie on one line, and dropping the run keeps the turn of every corner.
-  RatRing out;
-  out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const RatPoint& u = distinct[(i + n - 1) % n];
-    const RatPoint& w = distinct[(i + 1) % n];
-    if (orientation(u, distinct[i], w) != Sign::Zero) out.push_back(distinct[i]);
-  }
-  return out.size() >= 3 ? out : distinct;
-}
 
 bool is_convex_ccw(const RatRing& ring) {
   const std::size_t n = ring.size();

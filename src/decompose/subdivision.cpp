@@ -99,7 +99,7 @@ class Subdivision {
         const std::size_t twin = h ^ 1;
         h = around[(position[twin] + around.size() - 1) % around.size()];
       } while (h != start);
-      result.push_back(without_collinear(ring));
+      result.push_back(without_straight_vertices(ring));
     }
     return result;
   }

@@ -66,6 +66,25 @@ void canonicalize(RatRing& ring, bool counter_clockwise) {
   std::rotate(ring.begin(), smallest, ring.end());
 }
 
+RatRing without_straight_vertices(const RatRing& ring) {
+  RatRing distinct;
+  distinct.reserve(ring.size());
+  for (const RatPoint& p : ring) {
+    if (distinct.empty() || !(distinct.back() == p)) distinct.push_back(p);
+  }
+  while (distinct.size() > 1 && distinct.front() == distinct.back()) distinct.pop_back();
+  const std::size_t n = distinct.size();
+  if (n < 3) return distinct;
+  RatRing out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const RatPoint& u = distinct[(i + n - 1) % n];
+    const RatPoint& w = distinct[(i + 1) % n];
+    if (orientation(u, distinct[i], w) != Sign::Zero) out.push_back(distinct[i]);
+  }
+  return out.size() >= 3 ? out : distinct;
+}
+
 void canonicalize(std::vector<RatPolygonWithHoles>& polygons) {
   for (RatPolygonWithHoles& p : polygons) {
     canonicalize(p.outer, true);

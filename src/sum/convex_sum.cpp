@@ -14,30 +14,6 @@ namespace msum {
 
 namespace {
 
-// Removes consecutive duplicates and collinear (180 degree) vertices of a convex ring.
-RatRing strictly_convex(const RatRing& ring) {
-  RatRing r;
-  r.reserve(ring.size());
-  for (const RatPoint& p : ring) {
-    if (r.empty() || !(r.back() == p)) r.push_back(p);
-  }
-  while (r.size() > 1 && r.front() == r.back()) r.pop_back();
-  bool changed = true;
-  while (changed && r.size() >= 3) {
-    changed = false;
-    for (std::size_t i = 0; i < r.size() && r.size() >= 3; ++i) {
-      const RatPoint& prev = r[(i + r.size() - 1) % r.size()];
-      const RatPoint& next = r[(i + 1) % r.size()];
-      if (orientation(prev, r[i], next) == Sign::Zero) {
-        r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
-        changed = true;
-        --i;
-      }
-    }
-  }
-  return r;
-}
-
 std::size_t lowest_vertex(const RatRing& r) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < r.size(); ++i) {
@@ -50,7 +26,7 @@ std::size_t lowest_vertex(const RatRing& r) {
 }  // namespace
 
 ConvexPiece convex_sum(const ConvexPiece& a_in, const ConvexPiece& b_in) {
-  const RatRing a = strictly_convex(a_in), b = strictly_convex(b_in);
+  const RatRing a = without_straight_vertices(a_in), b = without_straight_vertices(b_in);
   MSUM_CHECK(a.size() >= 3 && b.size() >= 3);
   const std::size_t sa = lowest_vertex(a), sb = lowest_vertex(b);
   const std::size_t na = a.size(), nb = b.size();

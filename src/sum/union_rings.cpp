@@ -14,26 +14,6 @@
 
 namespace msum::detail {
 
-namespace {
-
-// Drops vertices where the ring goes straight on (the arrangement keeps former split points).
-void drop_collinear(RatRing& ring) {
-  RatRing out;
-  out.reserve(ring.size());
-  const std::size_t n = ring.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const RatPoint& prev = ring[(i + n - 1) % n];
-    const RatPoint& next = ring[(i + 1) % n];
-    if (orientation(prev, ring[i], next) != Sign::Zero) out.push_back(ring[i]);
-  }
-  // A boundary ring of a region is never straight everywhere; a vertex removed here is one
-  // where the ring continues in the same direction (it cannot fold back: edges are distinct).
-  MSUM_CHECK(out.size() >= 3);
-  ring = std::move(out);
-}
-
-}  // namespace
-
 void Box::add(const RatRing& ring) {
   for (const RatPoint& p : ring) {
     xlo = std::min(xlo, p.fx());
@@ -69,7 +49,10 @@ std::vector<RatRing> boundary_rings(const Arrangement& arrangement) {
     RatRing ring;
     ring.reserve(cycle.size());
     for (std::uint32_t id : cycle) ring.push_back(v[id]);
-    drop_collinear(ring);
+    // The arrangement keeps former split points where a ring goes straight on; a boundary ring
+    // is never straight everywhere and never folds back (its edges are distinct).
+    ring = without_straight_vertices(ring);
+    MSUM_CHECK(ring.size() >= 3);
     rings.push_back(std::move(ring));
   }
   return rings;

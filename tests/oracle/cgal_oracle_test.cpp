@@ -46,12 +46,6 @@ struct LoadedPair {
   PolygonSet p, q;
 };
 
-std::vector<Ring> rings_of(const PolygonWithHoles& poly) {
-  std::vector<Ring> rings{poly.outer().vertices()};
-  for (const Polygon& h : poly.holes()) rings.push_back(h.vertices());
-  return rings;
-}
-
 LoadedPair load(const PairSpec& s) {
   LoadedPair out;
   if (!s.file_p.empty()) {

@@ -53,6 +53,8 @@ namespace detail {
 /// orientation then needs < 2^(2*37+1) and an intersection numerator < 2^114.
 inline constexpr int kSmallBits = 36;
 __extension__ typedef __int128 Int128;
+/// The exact value of a 128-bit integer as a GMP integer.
+mpz_class to_mpz(Int128 v);
 }  // namespace detail
 
 /// An exact rational point, with double approximations for the filters.

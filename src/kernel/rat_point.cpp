@@ -26,6 +26,10 @@ bool fits_small(const mpq_class& v) {
   return v.get_den() == 1 && mpz_sizeinbase(v.get_num_mpz_t(), 2) <= static_cast<size_t>(detail::kSmallBits);
 }
 
+
+}  // namespace
+
+namespace detail {
 mpz_class to_mpz(Int128 v) {
   const bool neg = v < 0;
   const UInt128 m = neg ? -static_cast<UInt128>(v) : static_cast<UInt128>(v);
@@ -35,8 +39,7 @@ mpz_class to_mpz(Int128 v) {
   if (neg) z = -z;
   return z;
 }
-
-}  // namespace
+}  // namespace detail
 
 RatPoint::RatPoint(const Point& p)
     : fx_(static_cast<double>(p.x)), fy_(static_cast<double>(p.y)), ix_(p.x), iy_(p.y) {
@@ -93,9 +96,9 @@ const RatPoint::Exact& RatPoint::exact() const {
     // A small point: build its rationals on first use.
     exact_ = std::make_shared<Exact>(Exact{mpq_class(ix_), mpq_class(iy_)});
   } else if (!exact_->ready) {
-    const mpz_class w = to_mpz(exact_->hw);
-    exact_->x = mpq_class(to_mpz(exact_->hx), w);
-    exact_->y = mpq_class(to_mpz(exact_->hy), w);
+    const mpz_class w = detail::to_mpz(exact_->hw);
+    exact_->x = mpq_class(detail::to_mpz(exact_->hx), w);
+    exact_->y = mpq_class(detail::to_mpz(exact_->hy), w);
     exact_->x.canonicalize();
     exact_->y.canonicalize();
     exact_->ready = true;

@@ -17,13 +17,6 @@ bool all_small(const Ring& ring) {
                      [](const Point& p) { return p.x > -kLimit && p.x < kLimit && p.y > -kLimit && p.y < kLimit; });
 }
 
-mpz_class to_mpz(i128 v) {
-  bool negative = v < 0;
-  __extension__ unsigned __int128 m = negative ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
-  mpz_class hi(static_cast<unsigned long>(m >> 64));
-  mpz_class out = (hi << 64) + mpz_class(static_cast<unsigned long>(m & 0xffffffffffffffffULL));
-  return negative ? mpz_class(-out) : out;
-}
 
 }  // namespace
 
@@ -39,7 +32,7 @@ mpq_class twice_signed_area(const Ring& ring) {
       Point u = ring[i] - o, v = ring[i + 1] - o;
       sum += static_cast<i128>(u.x) * v.y - static_cast<i128>(u.y) * v.x;
     }
-    return mpq_class(to_mpz(sum));
+    return mpq_class(detail::to_mpz(sum));
   }
   mpz_class sum = 0;
   for (std::size_t i = 1; i + 1 < n; ++i) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "msum/kernel.hpp"
+#include "unit/kernel/kernel_test_util.hpp"
 
 namespace msum {
 
@@ -17,17 +18,10 @@ namespace msum {
 
 namespace {
 
+using kernel_test::pow2;
+using kernel_test::test_seed;
+
 constexpr Coord kLim = Coord{1} << detail::kSmallBits;
-
-std::uint64_t test_seed() {
-  if (const char* s = std::getenv("MSUM_TEST_SEED")) return std::strtoull(s, nullptr, 10);
-  return 20240611;
-}
-
-mpq_class pow2(int e) {
-  if (e >= 0) return mpq_class(mpz_class(1) << e);
-  return mpq_class(mpz_class(1), mpz_class(1) << -e);
-}
 
 RatPoint P(Coord x, Coord y) { return RatPoint(Point{x, y}); }
 RatPoint Q(const mpq_class& x, const mpq_class& y) { return RatPoint(x, y); }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "msum/kernel.hpp"
+#include "unit/kernel/kernel_test_util.hpp"
 
 namespace msum {
 
@@ -18,17 +19,10 @@ namespace msum {
 
 namespace {
 
+using kernel_test::pow2;
+using kernel_test::test_seed;
+
 __extension__ typedef __int128 i128;
-
-std::uint64_t test_seed() {
-  if (const char* s = std::getenv("MSUM_TEST_SEED")) return std::strtoull(s, nullptr, 10);
-  return 20240611;
-}
-
-mpq_class pow2(int e) {
-  if (e >= 0) return mpq_class(mpz_class(1) << e);
-  return mpq_class(mpz_class(1), mpz_class(1) << -e);
-}
 
 // Straightforward exact reference: sign of (b - a) x (c - a) in mpq_class.
 int ref_orient(const mpq_class& ax, const mpq_class& ay, const mpq_class& bx, const mpq_class& by,

@@ -6,24 +6,18 @@
 
 #include "msum/error.hpp"
 #include "msum/kernel.hpp"
+#include "unit/kernel/kernel_test_util.hpp"
 
 namespace msum {
 namespace {
+
+using kernel_test::pow2;
 
 constexpr Coord kSmallLimit = Coord{1} << detail::kSmallBits;  // 2^36: the first non-small value
 
 mpq_class q(long num, long den = 1) {
   mpq_class r(num, den);
   r.canonicalize();
-  return r;
-}
-mpq_class pow2(int e) {
-  mpq_class r(1);
-  if (e >= 0) {
-    r = mpq_class(mpz_class(1) << e);
-  } else {
-    r = mpq_class(mpz_class(1), mpz_class(1) << -e);
-  }
   return r;
 }
 

@@ -11,6 +11,7 @@
 
 #include "msum/error.hpp"
 #include "msum/kernel.hpp"
+#include "unit/kernel/kernel_test_util.hpp"
 
 namespace msum {
 
@@ -22,15 +23,9 @@ namespace msum {
 
 namespace {
 
-std::uint64_t test_seed() {
-  if (const char* s = std::getenv("MSUM_TEST_SEED")) return std::strtoull(s, nullptr, 10);
-  return 20240611;
-}
+using kernel_test::pow2;
+using kernel_test::test_seed;
 
-mpq_class pow2(int e) {
-  if (e >= 0) return mpq_class(mpz_class(1) << e);
-  return mpq_class(mpz_class(1), mpz_class(1) << -e);
-}
 mpq_class frac(long n, long d) {
   mpq_class r(n, d);
   r.canonicalize();

@@ -29,7 +29,9 @@ class Arrangement {
   explicit Arrangement(const std::vector<WeightedSegment>& segments);
   /// The arrangement of closed rings, each edge with weight +1 in its direction (so a
   /// counter-clockwise ring adds 1 inside and a clockwise ring subtracts 1).
-  explicit Arrangement(const std::vector<const std::vector<RatPoint>*>& rings);
+  /// With `keep_cancelled`, edges where the weights of overlapping input edges cancel stay in the
+  /// arrangement (both sides have the same coverage); the tight set lives on such edges.
+  explicit Arrangement(const std::vector<const std::vector<RatPoint>*>& rings, bool keep_cancelled = false);
 
   struct Halfedge {
     std::uint32_t origin;  ///< vertex index

@@ -17,6 +17,17 @@ namespace msum {
 ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b);
 
 enum class SumMethod { Auto, Decomposition, ReducedConvolution, FullConvolution };
+
+/// The tight set T = int(P + Q) \ C, C = int(P) + Q (docs/DESIGN.md): placements of Q where it
+/// touches P without overlapping, inside the sum (a perfect fit in a pocket, a passage exactly as
+/// wide as Q). Segments are closed (an end may lie on the boundary of the sum) and maximal, with
+/// ends in lexicographic order; points are the isolated ones. Both lists sorted.
+struct TightSet {
+  std::vector<RatPoint> points;
+  std::vector<std::pair<RatPoint, RatPoint>> segments;
+  bool empty() const { return points.empty() && segments.empty(); }
+  friend bool operator==(const TightSet&, const TightSet&) = default;
+};
 enum class UnionMethod { Arrangement, Incremental, DivideConquer };
 
 struct SumOptions {
@@ -25,6 +36,7 @@ struct SumOptions {
   DecompositionOptions decomposition_q;
   UnionMethod union_method = UnionMethod::DivideConquer;  ///< fastest here; Arrangement is the paper's own
   bool keep_details = false;  ///< also return the pieces and the arrangement (for pictures)
+  bool tight_set = false;     ///< also compute the tight set (builds the full arrangement: slower)
 };
 
 struct SumStats {
@@ -50,6 +62,8 @@ struct SumStats {
 struct SumResult {
   std::vector<RatPolygonWithHoles> polygons;  ///< canonical (polygon.hpp, canonicalize)
   SumStats stats;
+  bool has_tight_set = false;  ///< SumOptions::tight_set was asked for
+  TightSet tight;
   // Filled only with SumOptions::keep_details:
   std::vector<ConvexPiece> pieces_p, pieces_q;
   std::vector<std::pair<RatPoint, RatPoint>> arrangement_edges;
@@ -65,6 +79,12 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
 /// of the covered region as canonical polygons with holes. Fills the arrangement fields of stats.
 std::vector<RatPolygonWithHoles> union_of_convex(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr,
                                                  std::vector<std::pair<RatPoint, RatPoint>>* edges = nullptr);
+
+/// The tight set of the union of convex pieces: edges and vertices of their arrangement (with
+/// cancelled edges kept) that have covered faces on all sides and lie inside no piece's interior.
+/// Since int(P) + Q is the union of the open convex sums, this is P + Q's tight set when `pieces`
+/// are all the sums P_i + Q_j of convex decompositions of P and Q (holes not filled).
+TightSet tight_set_of_convex(const std::vector<ConvexPiece>& pieces);
 
 /// The same set by divide and conquer: unite each half of the pieces recursively, then merge the
 /// two boundaries in one arrangement (paper Section 2, Remark 1). Stats report the largest

@@ -39,7 +39,7 @@ Arrangement::Arrangement(const std::vector<WeightedSegment>& segments) {
   build(detail::split_segments(std::move(pool), indexed));
 }
 
-Arrangement::Arrangement(const std::vector<const std::vector<RatPoint>*>& rings) {
+Arrangement::Arrangement(const std::vector<const std::vector<RatPoint>*>& rings, bool keep_cancelled) {
   std::vector<RatPoint> pool;
   std::vector<detail::IndexedSegment> indexed;
   std::size_t total = 0;
@@ -54,7 +54,7 @@ Arrangement::Arrangement(const std::vector<const std::vector<RatPoint>*>& rings)
       indexed.push_back({first + i, first + (i + 1) % n, 1});
     }
   }
-  build(detail::split_segments(std::move(pool), indexed));
+  build(detail::split_segments(std::move(pool), indexed, keep_cancelled));
 }
 
 void Arrangement::build(detail::SplitResult&& split) {

@@ -32,7 +32,8 @@ double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 
 }  // namespace
 
-SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input) {
+SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input,
+                           bool keep_cancelled) {
   SplitResult out;
   std::vector<Seg> segs;
   segs.reserve(input.size());
@@ -150,7 +151,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     std::uint64_t key = pieces[t].first;
     std::int32_t w = 0;
     for (; t < pieces.size() && pieces[t].first == key; ++t) w += pieces[t].second;
-    if (w != 0) out.edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), w});
+    if (w != 0 || keep_cancelled) out.edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), w});
   }
   return out;
 }

@@ -31,7 +31,9 @@ struct IndexedSegment {
 
 /// Finds every intersection among the segments (bounding-box sweep over x, then exact tests),
 /// splits the segments there, merges overlapping pieces by summing weights, and drops pieces
-/// whose weights cancel. `pool` holds the endpoints (it is consumed; repeats are allowed).
-SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& segments);
+/// whose weights cancel unless `keep_cancelled`. `pool` holds the endpoints (it is consumed;
+/// repeats are allowed).
+SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& segments,
+                           bool keep_cancelled = false);
 
 }  // namespace msum::detail

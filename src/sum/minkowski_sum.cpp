@@ -67,6 +67,33 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   }
   stats.ms_union = ms_since(t0);
 
+  if (options.tight_set) {
+    // The hole filter keeps the set but can lose tight placements (Q fitting a hole exactly), so
+    // the tight set is taken from the sums of the unfilled inputs.
+    result.has_tight_set = true;
+    if (stats.holes_filled == 0) {
+      result.tight = tight_set_of_convex(sums);
+    } else {
+      // T does not depend on the decomposition: where the chosen one takes no holes, use slab.
+      auto decompose_unfilled = [](const PolygonSet& set, DecompositionOptions o) {
+        Result<Decomposition> d = decompose(set, o);
+        if (d.ok() || d.error().code != ErrorCode::Unsupported) return d;
+        o.method = DecompositionMethod::Slab;
+        return decompose(set, o);
+      };
+      Result<Decomposition> fp = decompose_unfilled(p, options.decomposition_p);
+      if (!fp) return naming(fp.error(), "P");
+      Result<Decomposition> fq = decompose_unfilled(q, options.decomposition_q);
+      if (!fq) return naming(fq.error(), "Q");
+      std::vector<ConvexPiece> all;
+      all.reserve(fp.value().pieces.size() * fq.value().pieces.size());
+      for (const ConvexPiece& a : fp.value().pieces) {
+        for (const ConvexPiece& b : fq.value().pieces) all.push_back(convex_sum(a, b));
+      }
+      result.tight = tight_set_of_convex(all);
+    }
+  }
+
   for (const RatPolygonWithHoles& poly : result.polygons) {
     stats.output_vertices += poly.outer.size();
     for (const RatRing& h : poly.holes) stats.output_vertices += h.size();

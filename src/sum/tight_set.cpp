@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: Apache-2.0
+// The tight set T = int(P + Q) \ (int(P) + Q) of a sum, from the arrangement of the convex sums.
+//
+// int(P) + Q is the union of the open convex sums int(P_i + Q_j): z lies in it iff int(P) and
+// int(z - Q) overlap, iff (the chords having no area) some int(P_i) and int(z - Q_j) overlap, iff
+// z is in int(P_i) + int(Q_j) = int(P_i + Q_j). So a point is tight when it has covered faces all
+// around it in the arrangement of the sums and lies in no sum's interior. Faces are never tight
+// (their points are interior to the sums covering them); an open arrangement edge is tight or not
+// as a whole (no sum's boundary crosses it), so its midpoint decides; vertices are tested
+// themselves. Tight edges are joined into maximal segments; tight vertices on none of them are
+// the isolated points. Edges whose weights cancel (two sums abutting along a segment) are kept in
+// the arrangement: that is where tight segments live.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "msum/arrangement.hpp"
+#include "msum/sum.hpp"
+#include "sum/union_rings.hpp"
+
+namespace msum {
+
+namespace {
+
+// Uniform grid over the pieces' boxes, to find the pieces that may contain a point.
+class PieceGrid {
+ public:
+  explicit PieceGrid(const std::vector<ConvexPiece>& pieces) : pieces_(pieces) {
+    for (const ConvexPiece& p : pieces) {
+      boxes_.push_back(detail::box_of(p));
+      all_.add(p);
+    }
+    all_ = all_.widened();
+    n_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(pieces.size()))));
+    cells_.resize(n_ * n_);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      const auto [x0, y0] = cell(boxes_[i].xlo, boxes_[i].ylo);
+      const auto [x1, y1] = cell(boxes_[i].xhi, boxes_[i].yhi);
+      for (std::size_t x = x0; x <= x1; ++x)
+        for (std::size_t y = y0; y <= y1; ++y) cells_[x * n_ + y].push_back(i);
+    }
+  }
+
+  /// True when z lies strictly inside some piece.
+  bool inside_some_piece(const RatPoint& z) const {
+    if (!all_.contains(z.fx(), z.fy())) return false;
+    const auto [x, y] = cell(z.fx(), z.fy());
+    for (std::size_t i : cells_[x * n_ + y]) {
+      if (!boxes_[i].contains(z.fx(), z.fy())) continue;
+      const ConvexPiece& p = pieces_[i];
+      bool inside = true;
+      for (std::size_t k = 0; k < p.size() && inside; ++k) {
+        inside = orientation(p[k], p[(k + 1) % p.size()], z) == Sign::Positive;
+      }
+      if (inside) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::pair<std::size_t, std::size_t> cell(double x, double y) const {
+    auto index = [&](double v, double lo, double hi) {
+      const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
+      return std::min(n_ - 1, static_cast<std::size_t>(std::max(0.0, t) * static_cast<double>(n_)));
+    };
+    return {index(x, all_.xlo, all_.xhi), index(y, all_.ylo, all_.yhi)};
+  }
+
+  const std::vector<ConvexPiece>& pieces_;
+  std::vector<detail::Box> boxes_;
+  detail::Box all_;
+  std::size_t n_ = 1;
+  std::vector<std::vector<std::size_t>> cells_;
+};
+
+}  // namespace
+
+TightSet tight_set_of_convex(const std::vector<ConvexPiece>& pieces) {
+  TightSet out;
+  if (pieces.empty()) return out;
+  std::vector<const RatRing*> rings;
+  for (const ConvexPiece& p : pieces) rings.push_back(&p);
+  const Arrangement arr(rings, /*keep_cancelled=*/true);
+  const std::vector<RatPoint>& v = arr.vertices();
+  const auto& he = arr.halfedges();
+  const PieceGrid grid(pieces);
+
+  // Vertices with covered faces all around; edges covered on both sides and inside no piece.
+  std::vector<char> all_covered(v.size(), 1), has_edge(v.size(), 0);
+  for (const auto& h : he) {
+    has_edge[h.origin] = 1;
+    if (h.coverage == 0) all_covered[h.origin] = 0;
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> tight_edges;  // (u, v), u < v
+  for (std::size_t e = 0; e < he.size(); e += 2) {
+    if (he[e].coverage == 0 || he[e + 1].coverage == 0) continue;
+    const std::uint32_t a = he[e].origin, b = he[e + 1].origin;
+    const RatPoint mid((v[a].x() + v[b].x()) / 2, (v[a].y() + v[b].y()) / 2);
+    if (!grid.inside_some_piece(mid)) tight_edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(tight_edges.begin(), tight_edges.end());
+
+  // Maximal segments: follow each chain of collinear tight edges from its first edge.
+  std::unordered_multimap<std::uint32_t, std::uint32_t> from, to;
+  std::vector<char> on_tight_edge(v.size(), 0);
+  for (const auto& [a, b] : tight_edges) {
+    from.emplace(a, b);
+    to.emplace(b, a);
+    on_tight_edge[a] = on_tight_edge[b] = 1;
+  }
+  auto continues = [&](std::uint32_t a, std::uint32_t b, const std::unordered_multimap<std::uint32_t, std::uint32_t>& m,
+                       std::uint32_t at) -> std::int64_t {
+    auto [lo, hi] = m.equal_range(at);
+    for (auto it = lo; it != hi; ++it) {
+      if (orientation(v[a], v[b], v[it->second]) == Sign::Zero) return it->second;
+    }
+    return -1;
+  };
+  for (const auto& [a, b] : tight_edges) {
+    if (continues(a, b, to, a) >= 0) continue;  // not the first edge of its chain
+    std::uint32_t end = b;
+    for (std::int64_t next; (next = continues(a, end, from, end)) >= 0;) end = static_cast<std::uint32_t>(next);
+    out.segments.emplace_back(v[a], v[end]);
+  }
+  for (std::uint32_t i = 0; i < v.size(); ++i) {
+    if (has_edge[i] && all_covered[i] && !on_tight_edge[i] && !grid.inside_some_piece(v[i])) out.points.push_back(v[i]);
+  }
+  // Points come in vertex order, which is lexicographic; segments are sorted by their ends, so
+  // that every decomposition prints the same list.
+  std::sort(out.segments.begin(), out.segments.end(), [](const auto& s, const auto& t) {
+    const Sign first = compare_xy(s.first, t.first);
+    return first != Sign::Zero ? first == Sign::Negative : compare_xy(s.second, t.second) == Sign::Negative;
+  });
+  return out;
+}
+
+}  // namespace msum

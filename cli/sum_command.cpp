@@ -21,6 +21,7 @@ struct SumArgs {
   InputOptions input;
   std::string format, output, svg;
   bool summary = false;
+  bool tight = false;
   CLI::Option* summary_option = nullptr;
 };
 
@@ -42,7 +43,11 @@ std::string render(Format format, const std::vector<RatPolygonWithHoles>& sum, c
     case Format::Dat: return write_dat(sum);
     case Format::Wkt: return write_wkt(sum);
     case Format::GeoJson: return write_geojson(sum);
-    case Format::Json: return write_json(sum, &r.stats);
+    case Format::Json: {
+      if (!r.has_tight_set) return write_json(sum, &r.stats);
+      const TightSet tight = unscale(r.tight, in.grid.scale_exponent);
+      return write_json(sum, &r.stats, &tight);
+    }
     case Format::Svg: return write_svg(make_scene(in, r, sum));
   }
   return {};
@@ -60,6 +65,7 @@ int run_sum(const SumArgs& args) {
 
   SumOptions sum_options = options.value();
   sum_options.keep_details = format.value() == Format::Svg || !args.svg.empty();
+  sum_options.tight_set = args.tight;
   Stopwatch sum_clock;
   auto result = minkowski_sum(in.sets[0], in.sets[1], sum_options);
   double ms_sum = sum_clock.milliseconds();
@@ -76,7 +82,9 @@ int run_sum(const SumArgs& args) {
   bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();
   if (summary) {
     std::cerr << "msum sum " << args.a << " " << args.b << '\n';
-    print_summary(std::cerr, SumSummary{{args.a, args.b}, &in, &sum_options, &r.stats, &sum, in.ms_read, ms_sum, ms_write});
+    SumSummary summary{{args.a, args.b}, &in, &sum_options, &r.stats, &sum, nullptr, in.ms_read, ms_sum, ms_write};
+    if (r.has_tight_set) summary.tight = &r.tight;
+    print_summary(std::cerr, summary);
   }
   return kExitOk;
 }
@@ -101,6 +109,9 @@ Command add_sum_command(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_option("--svg", args->svg, "Also write an SVG picture of inputs, pieces, sum and arrangement to FILE")
       ->type_name("FILE");
+  cmd->add_flag("--tight", args->tight,
+                "Also compute the tight set: placements where Q touches P without overlapping inside the sum "
+                "(exact fits); written by --format json, counted in the summary. Builds the full arrangement");
   args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
                                        "Print a human summary (sizes, exact area, stage times) on stderr "
                                        "[default: only with -o]");

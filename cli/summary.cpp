@@ -69,6 +69,10 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   out << "  output       " << count(polygons.size(), "polygon", "polygons") << ", "
       << count(output_vertices(polygons), "vertex", "vertices") << ", "
       << count(output_holes(polygons), "hole", "holes") << '\n';
+  if (s.tight) {
+    out << "  tight set    " << count(s.tight->points.size(), "point", "points") << ", "
+        << count(s.tight->segments.size(), "segment", "segments") << " (placements where Q fits exactly)\n";
+  }
   mpq_class a = area(polygons);
   out << "  area         " << to_exact_string(a) << " = " << to_double_string(a) << '\n';
   out << "  time (ms)    read " << ms(s.ms_read) << ", decompose " << ms(st.ms_decompose) << ", convex sums "

@@ -17,6 +17,7 @@ struct SumSummary {
   const SumOptions* options = nullptr;
   const SumStats* stats = nullptr;
   const std::vector<RatPolygonWithHoles>* output = nullptr;  ///< in input units
+  const TightSet* tight = nullptr;                            ///< when computed (--tight)
   double ms_read = 0, ms_sum = 0, ms_write = 0;
 };
 

@@ -63,6 +63,7 @@ Result<PolygonSet> to_polygon_set(const ParsedInput& input, const GridMapping& m
 /// Divides every coordinate by 10^scale_exponent: back to input units.
 std::vector<RatPolygonWithHoles> unscale(std::vector<RatPolygonWithHoles> polygons, int scale_exponent);
 RatRing unscale(RatRing ring, int scale_exponent);
+TightSet unscale(TightSet tight, int scale_exponent);
 
 // ---- Writing --------------------------------------------------------------------------------
 // Writers take canonical polygons already in output units.
@@ -75,9 +76,11 @@ Result<Format> parse_format(std::string_view name);  ///< "dat", "wkt", "geojson
 std::string write_dat(const std::vector<RatPolygonWithHoles>& polygons);
 std::string write_wkt(const std::vector<RatPolygonWithHoles>& polygons);       ///< MULTIPOLYGON, doubles
 std::string write_geojson(const std::vector<RatPolygonWithHoles>& polygons);   ///< doubles, for viewing
-/// Exact JSON: {"polygons":[{"outer":[["x","y"],...],"holes":[...]}], "stats":{...}} with
-/// coordinates as exact strings such as "7/2".
-std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const SumStats* stats = nullptr);
+/// Exact JSON: {"polygons":[{"outer":[["x","y"],...],"holes":[...]}], "area":"p/q",
+/// "tight":{"points":[["x","y"],...],"segments":[[["x","y"],["x","y"]],...]}, "stats":{...}} with
+/// coordinates as exact strings such as "7/2"; "tight" only when given.
+std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const SumStats* stats = nullptr,
+                       const TightSet* tight = nullptr);
 /// Piece count, then each convex piece as a ring, exactly (msum decompose --format dat).
 std::string write_pieces_dat(const std::vector<ConvexPiece>& pieces);
 /// Exact JSON of decomposition pieces: {"pieces":[[["x","y"],...],...], "metrics":{...}}.

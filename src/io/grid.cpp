@@ -245,6 +245,16 @@ RatRing unscale(RatRing ring, int scale_exponent) {
   return ring;
 }
 
+TightSet unscale(TightSet tight, int scale_exponent) {
+  tight.points = unscale(std::move(tight.points), scale_exponent);
+  for (auto& [a, b] : tight.segments) {
+    RatRing ends = unscale(RatRing{a, b}, scale_exponent);
+    a = ends[0];
+    b = ends[1];
+  }
+  return tight;
+}
+
 std::vector<RatPolygonWithHoles> unscale(std::vector<RatPolygonWithHoles> polygons, int scale_exponent) {
   if (scale_exponent == 0) return polygons;
   for (RatPolygonWithHoles& p : polygons) {

@@ -72,9 +72,31 @@ void append_metrics(std::string& out, const DecompositionMetrics& m) {
   out += "\n  }";
 }
 
+void append_point(std::string& out, const RatPoint& p) {
+  out += "[\"" + to_exact_string(p.x()) + "\",\"" + to_exact_string(p.y()) + "\"]";
+}
+
+void append_tight(std::string& out, const TightSet& t) {
+  out += ",\n  \"tight\": {\"points\": [";
+  for (std::size_t i = 0; i < t.points.size(); ++i) {
+    if (i > 0) out += ',';
+    append_point(out, t.points[i]);
+  }
+  out += "], \"segments\": [";
+  for (std::size_t i = 0; i < t.segments.size(); ++i) {
+    if (i > 0) out += ',';
+    out += '[';
+    append_point(out, t.segments[i].first);
+    out += ',';
+    append_point(out, t.segments[i].second);
+    out += ']';
+  }
+  out += "]}";
+}
+
 }  // namespace
 
-std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const SumStats* stats) {
+std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const SumStats* stats, const TightSet* tight) {
   std::string out = "{\n  \"polygons\": [";
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     out += i > 0 ? ",\n    " : "\n    ";
@@ -82,6 +104,7 @@ std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const S
   }
   out += polygons.empty() ? "]" : "\n  ]";
   out += ",\n  \"area\": \"" + to_exact_string(area(polygons)) + "\"";
+  if (tight != nullptr) append_tight(out, *tight);
   if (stats != nullptr) append_stats(out, *stats);
   out += "\n}\n";
   return out;

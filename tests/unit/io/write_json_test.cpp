@@ -94,3 +94,21 @@ TEST(WritePiecesJson, PiecesAndMetrics) {
 
 }  // namespace
 }  // namespace msum
+
+namespace msum {
+namespace {
+
+TEST(WriteJson, TightSetWithExactCoordinates) {
+  TightSet t;
+  t.points.push_back(RatPoint(mpq_class(7, 2), mpq_class(-3)));
+  t.segments.emplace_back(RatPoint(Point{0, 0}), RatPoint(mpq_class(1, 3), mpq_class(2)));
+  EXPECT_EQ(write_json({}, nullptr, &t),
+            "{\n"
+            "  \"polygons\": [],\n"
+            "  \"area\": \"0\",\n"
+            "  \"tight\": {\"points\": [[\"7/2\",\"-3\"]], \"segments\": [[[\"0\",\"0\"],[\"1/3\",\"2\"]]]}\n"
+            "}\n");
+}
+
+}  // namespace
+}  // namespace msum

@@ -2,6 +2,9 @@
 // Property: perfect fits (Q a mirrored hole or slot of P) agree across methods and with the oracle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
+
 #include "property/property_support.hpp"
 
 namespace msum::prop {
@@ -27,6 +30,24 @@ void check_fit(const PolygonSet& p, const PolygonSet& q, bool p_holes, const ora
   const mpq_class d(1, 997);
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy) probes.push_back({must_contain.x + dx * d, must_contain.y + dy * d});
+  // Every method reports the same tight set, and the exact-fit placement is in it (as an isolated
+  // point or on a segment), unless it lies on the sum's boundary.
+  std::optional<TightSet> tight;
+  for (const Config& c : table) {
+    SumOptions o = c.options;
+    o.tight_set = true;
+    Result<SumResult> r = minkowski_sum(p, q, o);
+    if (!r) continue;
+    if (!tight) tight = r.value().tight;
+    EXPECT_EQ(r.value().tight, *tight) << c.name << " reports another tight set than " << table.front().name;
+  }
+  if (tight && oracle::locate(sum, must_contain) == oracle::Where::Inside) {
+    const RatPoint fit(must_contain.x, must_contain.y);
+    bool found = std::find(tight->points.begin(), tight->points.end(), fit) != tight->points.end();
+    for (const auto& [a, b] : tight->segments) found = found || on_segment(fit, a, b);
+    EXPECT_TRUE(found) << "the exact fit " << oracle::to_string(must_contain) << " is not in the tight set ("
+                       << tight->points.size() << " points, " << tight->segments.size() << " segments)";
+  }
   for (const oracle::QPoint& z : probes) {
     const bool truth = oracle::in_minkowski_sum(rp, rq, z);
     const oracle::Where where = oracle::locate(sum, z);

@@ -46,6 +46,7 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   j["ms_decompose"] = s.ms_decompose;
   j["ms_convex_sums"] = s.ms_convex_sums;
   j["ms_union"] = s.ms_union;
+  j["ms_tight"] = s.ms_tight;
   j["scale"] = in.grid.scale_exponent;
   j["input_vertices_p"] = in.sets[0].vertex_count();
   j["input_vertices_q"] = in.sets[1].vertex_count();

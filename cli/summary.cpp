@@ -76,7 +76,9 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   mpq_class a = area(polygons);
   out << "  area         " << to_exact_string(a) << " = " << to_double_string(a) << '\n';
   out << "  time (ms)    read " << ms(s.ms_read) << ", decompose " << ms(st.ms_decompose) << ", convex sums "
-      << ms(st.ms_convex_sums) << ", union " << ms(st.ms_union) << ", sum total " << ms(s.ms_sum) << ", write "
+      << ms(st.ms_convex_sums) << ", union " << ms(st.ms_union);
+  if (s.tight) out << ", tight set " << ms(st.ms_tight);
+  out << ", sum total " << ms(s.ms_sum) << ", write "
       << ms(s.ms_write) << '\n';
   out << "  predicates   " << st.predicates_filtered << " filtered, " << st.predicates_exact << " exact; "
       << count(st.constructions, "construction", "constructions") << '\n';

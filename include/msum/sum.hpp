@@ -54,6 +54,7 @@ struct SumStats {
   double ms_decompose = 0;
   double ms_convex_sums = 0;
   double ms_union = 0;
+  double ms_tight = 0;                    ///< the tight set, when asked for
   std::uint64_t predicates_filtered = 0;
   std::uint64_t predicates_exact = 0;
   std::uint64_t constructions = 0;

@@ -55,6 +55,7 @@ void append_stats(std::string& out, const SumStats& s) {
   field(out, "ms_decompose", s.ms_decompose);
   field(out, "ms_convex_sums", s.ms_convex_sums);
   field(out, "ms_union", s.ms_union);
+  field(out, "ms_tight", s.ms_tight);
   field(out, "predicates_filtered", s.predicates_filtered);
   field(out, "predicates_exact", s.predicates_exact);
   field(out, "constructions", s.constructions);

@@ -71,6 +71,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     // The hole filter keeps the set but can lose tight placements (Q fitting a hole exactly), so
     // the tight set is taken from the sums of the unfilled inputs.
     result.has_tight_set = true;
+    t0 = std::chrono::steady_clock::now();
     if (stats.holes_filled == 0) {
       result.tight = tight_set_of_convex(sums);
     } else {
@@ -92,6 +93,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
       }
       result.tight = tight_set_of_convex(all);
     }
+    stats.ms_tight = ms_since(t0);
   }
 
   for (const RatPolygonWithHoles& poly : result.polygons) {

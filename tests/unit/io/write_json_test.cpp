@@ -61,6 +61,7 @@ TEST(WriteJson, EmptySetWithStatsListsEveryField) {
             "    \"ms_decompose\": 0.5,\n"
             "    \"ms_convex_sums\": 0.25,\n"
             "    \"ms_union\": 1,\n"
+            "    \"ms_tight\": 0,\n"
             "    \"predicates_filtered\": 100,\n"
             "    \"predicates_exact\": 3,\n"
             "    \"constructions\": 4\n"

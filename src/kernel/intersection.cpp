@@ -24,6 +24,19 @@ RatPoint small_line_intersection(const RatPoint& a, const RatPoint& b, const Rat
   return RatPoint::homogeneous(nx, ny, den);
 }
 
+// Collinear segments [a, b] and [c, d]: the lexicographic ends lo, hi of their common part; the
+// result is compare_xy(lo, hi) (Positive: no common point).
+Sign collinear_overlap(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d,
+                       const RatPoint** lo, const RatPoint** hi) {
+  const RatPoint& lo1 = compare_xy(a, b) == Sign::Negative ? a : b;
+  const RatPoint& hi1 = &lo1 == &a ? b : a;
+  const RatPoint& lo2 = compare_xy(c, d) == Sign::Negative ? c : d;
+  const RatPoint& hi2 = &lo2 == &c ? d : c;
+  *lo = compare_xy(lo1, lo2) == Sign::Negative ? &lo2 : &lo1;
+  *hi = compare_xy(hi1, hi2) == Sign::Negative ? &hi1 : &hi2;
+  return compare_xy(**lo, **hi);
+}
+
 }  // namespace
 
 RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
@@ -43,12 +56,8 @@ bool segments_intersect(const RatPoint& a, const RatPoint& b, const RatPoint& c,
   Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
   if (o3 != Sign::Zero && o3 == o4) return false;
   if (o1 == Sign::Zero && o2 == Sign::Zero) {
-    // Collinear: the lexicographic extents must overlap.
-    const RatPoint& lo1 = compare_xy(a, b) == Sign::Negative ? a : b;
-    const RatPoint& hi1 = &lo1 == &a ? b : a;
-    const RatPoint& lo2 = compare_xy(c, d) == Sign::Negative ? c : d;
-    const RatPoint& hi2 = &lo2 == &c ? d : c;
-    return compare_xy(lo1, hi2) != Sign::Positive && compare_xy(lo2, hi1) != Sign::Positive;
+    const RatPoint *lo, *hi;
+    return collinear_overlap(a, b, c, d, &lo, &hi) != Sign::Positive;
   }
   return true;
 }
@@ -61,20 +70,15 @@ SegmentIntersection intersect_segments(const RatPoint& a, const RatPoint& b, con
   Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
   if (o3 != Sign::Zero && o3 == o4) return r;
   if (o1 == Sign::Zero && o2 == Sign::Zero) {
-    const RatPoint& lo1 = compare_xy(a, b) == Sign::Negative ? a : b;
-    const RatPoint& hi1 = &lo1 == &a ? b : a;
-    const RatPoint& lo2 = compare_xy(c, d) == Sign::Negative ? c : d;
-    const RatPoint& hi2 = &lo2 == &c ? d : c;
-    const RatPoint& lo = compare_xy(lo1, lo2) == Sign::Negative ? lo2 : lo1;
-    const RatPoint& hi = compare_xy(hi1, hi2) == Sign::Negative ? hi1 : hi2;
-    Sign s = compare_xy(lo, hi);
+    const RatPoint *lo, *hi;
+    const Sign s = collinear_overlap(a, b, c, d, &lo, &hi);
     if (s == Sign::Positive) return r;
-    r.first = lo;
+    r.first = *lo;
     if (s == Sign::Zero) {
       r.kind = SegmentMeet::Point;
     } else {
       r.kind = SegmentMeet::Overlap;
-      r.second = hi;
+      r.second = *hi;
     }
     return r;
   }

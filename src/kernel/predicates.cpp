@@ -5,6 +5,7 @@
 // (exact, no filter needed), a double evaluation with a forward error bound, and the exact GMP
 // evaluation. Bounds are stated per predicate.
 #include <cmath>
+#include <optional>
 
 #include "msum/kernel.hpp"
 
@@ -27,9 +28,9 @@ constexpr double kCompareBound = 0x1p-50;
 // to underflow: the filter then defers to the exact evaluation.
 constexpr double kMinFilterMagnitude = 0x1p-960;
 
-// Exact orientation by cross-multiplication on the numerators and (positive) denominators:
-// no gcd, scratch integers reused across calls.
-Sign exact_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
+// Exact sign of (a1 - a0) x (b1 - b0) by cross-multiplication on the numerators and (positive)
+// denominators: no gcd, scratch integers reused across calls.
+Sign exact_cross(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {
   ++predicate_counters().exact;
   thread_local mpz_class n1x, d1x, n1y, d1y, n2x, d2x, n2y, d2y, t, l, r;
   auto diff = [](const mpq_class& p, const mpq_class& q, mpz_class& num, mpz_class& den) {
@@ -39,10 +40,10 @@ Sign exact_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) 
     mpz_sub(num.get_mpz_t(), num.get_mpz_t(), t.get_mpz_t());
     mpz_mul(den.get_mpz_t(), p.get_den_mpz_t(), q.get_den_mpz_t());
   };
-  diff(b.x(), a.x(), n1x, d1x);
-  diff(b.y(), a.y(), n1y, d1y);
-  diff(c.x(), a.x(), n2x, d2x);
-  diff(c.y(), a.y(), n2y, d2y);
+  diff(a1.x(), a0.x(), n1x, d1x);
+  diff(a1.y(), a0.y(), n1y, d1y);
+  diff(b1.x(), b0.x(), n2x, d2x);
+  diff(b1.y(), b0.y(), n2y, d2y);
   // sign(n1x n2y / (d1x d2y) - n1y n2x / (d1y d2x))
   mpz_mul(l.get_mpz_t(), n1x.get_mpz_t(), n2y.get_mpz_t());
   mpz_mul(t.get_mpz_t(), d1y.get_mpz_t(), d2x.get_mpz_t());
@@ -50,16 +51,25 @@ Sign exact_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) 
   mpz_mul(r.get_mpz_t(), n1y.get_mpz_t(), n2x.get_mpz_t());
   mpz_mul(t.get_mpz_t(), d1x.get_mpz_t(), d2y.get_mpz_t());
   mpz_mul(r.get_mpz_t(), r.get_mpz_t(), t.get_mpz_t());
-  return static_cast<Sign>(mpz_cmp(l.get_mpz_t(), r.get_mpz_t()) > 0 ? 1 : (mpz_cmp(l.get_mpz_t(), r.get_mpz_t()) < 0 ? -1 : 0));
+  return sign_of(mpz_cmp(l.get_mpz_t(), r.get_mpz_t()));
 }
 
-bool same_point(const RatPoint& a, const RatPoint& b) { return a == b; }
+// |coords| < 2^36: differences < 2^37, products < 2^74, difference < 2^75.
+Sign small_cross(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {
+  return sign_of(static_cast<i128>(a1.ix() - a0.ix()) * (b1.iy() - b0.iy()) -
+                 static_cast<i128>(a1.iy() - a0.iy()) * (b1.ix() - b0.ix()));
+}
 
-Sign small_orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
-  // |coords| < 2^36: differences < 2^37, products < 2^74, difference < 2^75.
-  i128 det = static_cast<i128>(b.ix() - a.ix()) * (c.iy() - a.iy()) -
-             static_cast<i128>(b.iy() - a.iy()) * (c.ix() - a.ix());
-  return sign_of(det);
+// The degree-2 filter: the sign of the value approximated by `v` when |v| > 2^-49 m proves it
+// (m the sum of absolute products, large enough not to have underflowed, inputs filterable).
+std::optional<Sign> filter_degree2(double v, double m, bool filterable) {
+  if (!filterable || !(m >= kMinFilterMagnitude)) return std::nullopt;
+  const double bound = kOrientBound * m;
+  if (v > bound || v < -bound) {
+    ++predicate_counters().filtered;
+    return v > 0 ? Sign::Positive : Sign::Negative;
+  }
+  return std::nullopt;
 }
 
 template <class Exact>
@@ -89,30 +99,18 @@ Sign orientation(const Point& a, const Point& b, const Point& c) {
 Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   if (a.is_small() && b.is_small() && c.is_small()) {
     ++predicate_counters().filtered;
-    return small_orientation(a, b, c);
+    return small_cross(a, b, a, c);
   }
-  const double abx = b.fx() - a.fx(), aby = b.fy() - a.fy();
-  const double acx = c.fx() - a.fx(), acy = c.fy() - a.fy();
-  const double det = abx * acy - aby * acx;
+  const double det = (b.fx() - a.fx()) * (c.fy() - a.fy()) - (b.fy() - a.fy()) * (c.fx() - a.fx());
   const double m = (std::fabs(a.fx()) + std::fabs(b.fx())) * (std::fabs(a.fy()) + std::fabs(c.fy())) +
                    (std::fabs(a.fy()) + std::fabs(b.fy())) * (std::fabs(a.fx()) + std::fabs(c.fx()));
-  const double bound = kOrientBound * m;
-  if (!(m >= kMinFilterMagnitude) || !a.filterable() || !b.filterable() || !c.filterable()) {
-    return exact_orientation(a, b, c);
-  }
-  if (det > bound) {
-    ++predicate_counters().filtered;
-    return Sign::Positive;
-  }
-  if (det < -bound) {
-    ++predicate_counters().filtered;
-    return Sign::Negative;
-  }
-  if (same_point(a, b) || same_point(a, c) || same_point(b, c)) {
+  const bool filterable = a.filterable() && b.filterable() && c.filterable();
+  if (std::optional<Sign> s = filter_degree2(det, m, filterable)) return *s;
+  if (filterable && (a == b || a == c || b == c)) {  // repeated points: zero without GMP
     ++predicate_counters().filtered;
     return Sign::Zero;
   }
-  return exact_orientation(a, b, c);
+  return exact_cross(a, b, a, c);
 }
 
 namespace detail {
@@ -143,16 +141,7 @@ Sign dot_sign(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   const double dot = (b.fx() - a.fx()) * (c.fx() - a.fx()) + (b.fy() - a.fy()) * (c.fy() - a.fy());
   const double m = (std::fabs(a.fx()) + std::fabs(b.fx())) * (std::fabs(a.fx()) + std::fabs(c.fx())) +
                    (std::fabs(a.fy()) + std::fabs(b.fy())) * (std::fabs(a.fy()) + std::fabs(c.fy()));
-  const double bound = kOrientBound * m;
-  const bool trusted = m >= kMinFilterMagnitude && a.filterable() && b.filterable() && c.filterable();
-  if (trusted && dot > bound) {
-    ++predicate_counters().filtered;
-    return Sign::Positive;
-  }
-  if (trusted && dot < -bound) {
-    ++predicate_counters().filtered;
-    return Sign::Negative;
-  }
+  if (std::optional<Sign> s = filter_degree2(dot, m, a.filterable() && b.filterable() && c.filterable())) return *s;
   ++predicate_counters().exact;
   mpq_class e = (b.x() - a.x()) * (c.x() - a.x()) + (b.y() - a.y()) * (c.y() - a.y());
   return sign_of(e);
@@ -176,27 +165,15 @@ Sign compare_angle(const RatPoint& o, const RatPoint& a, const RatPoint& b) {
 Sign cross_sign(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {
   if (a0.is_small() && a1.is_small() && b0.is_small() && b1.is_small()) {
     ++predicate_counters().filtered;
-    i128 det = static_cast<i128>(a1.ix() - a0.ix()) * (b1.iy() - b0.iy()) -
-               static_cast<i128>(a1.iy() - a0.iy()) * (b1.ix() - b0.ix());
-    return sign_of(det);
+    return small_cross(a0, a1, b0, b1);
   }
+  // Same analysis as orientation.
   const double det = (a1.fx() - a0.fx()) * (b1.fy() - b0.fy()) - (a1.fy() - a0.fy()) * (b1.fx() - b0.fx());
   const double m = (std::fabs(a0.fx()) + std::fabs(a1.fx())) * (std::fabs(b0.fy()) + std::fabs(b1.fy())) +
                    (std::fabs(a0.fy()) + std::fabs(a1.fy())) * (std::fabs(b0.fx()) + std::fabs(b1.fx()));
-  const double bound = kOrientBound * m;  // same analysis as orientation
-  const bool trusted = m >= kMinFilterMagnitude && a0.filterable() && a1.filterable() && b0.filterable() &&
-                       b1.filterable();
-  if (trusted && det > bound) {
-    ++predicate_counters().filtered;
-    return Sign::Positive;
-  }
-  if (trusted && det < -bound) {
-    ++predicate_counters().filtered;
-    return Sign::Negative;
-  }
-  ++predicate_counters().exact;
-  mpq_class e = (a1.x() - a0.x()) * (b1.y() - b0.y()) - (a1.y() - a0.y()) * (b1.x() - b0.x());
-  return sign_of(e);
+  const bool filterable = a0.filterable() && a1.filterable() && b0.filterable() && b1.filterable();
+  if (std::optional<Sign> s = filter_degree2(det, m, filterable)) return *s;
+  return exact_cross(a0, a1, b0, b1);
 }
 
 Sign compare_direction(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {

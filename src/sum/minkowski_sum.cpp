@@ -13,6 +13,16 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Every P_i + Q_j, with j varying fastest (neighbours in the list overlap; the unions rely on it).
+std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq) {
+  std::vector<ConvexPiece> sums;
+  sums.reserve(pp.size() * pq.size());
+  for (const ConvexPiece& a : pp) {
+    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));
+  }
+  return sums;
+}
+
 }  // namespace
 
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options) {
@@ -45,11 +55,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   stats.pieces_q = pq.size();
 
   t0 = std::chrono::steady_clock::now();
-  std::vector<ConvexPiece> sums;
-  sums.reserve(pp.size() * pq.size());
-  for (const ConvexPiece& a : pp) {
-    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));
-  }
+  const std::vector<ConvexPiece> sums = all_convex_sums(pp, pq);
   stats.convex_sums = sums.size();
   stats.ms_convex_sums = ms_since(t0);
 
@@ -86,12 +92,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
       if (!fp) return naming(fp.error(), "P");
       Result<Decomposition> fq = decompose_unfilled(q, options.decomposition_q);
       if (!fq) return naming(fq.error(), "Q");
-      std::vector<ConvexPiece> all;
-      all.reserve(fp.value().pieces.size() * fq.value().pieces.size());
-      for (const ConvexPiece& a : fp.value().pieces) {
-        for (const ConvexPiece& b : fq.value().pieces) all.push_back(convex_sum(a, b));
-      }
-      result.tight = tight_set_of_convex(all);
+      result.tight = tight_set_of_convex(all_convex_sums(fp.value().pieces, fq.value().pieces));
     }
     stats.ms_tight = ms_since(t0);
   }

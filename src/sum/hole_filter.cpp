@@ -34,9 +34,13 @@ Extent extent_of(const Polygon& ring) {
 
 }  // namespace
 
-PolygonSet fill_covered_holes(const PolygonSet& p, const PolygonSet& q, std::size_t* filled) {
+std::optional<PolygonSet> fill_covered_holes(const PolygonSet& p, const PolygonSet& q, std::size_t* filled) {
+  const bool any_holes = std::any_of(p.polygons().begin(), p.polygons().end(),
+                                     [](const PolygonWithHoles& c) { return c.has_holes(); });
+  if (!any_holes) return std::nullopt;
   std::vector<Extent> others;
   for (const PolygonWithHoles& c : q.polygons()) others.push_back(extent_of(c.outer()));
+  std::size_t dropped = 0;
   std::vector<PolygonWithHoles> out;
   out.reserve(p.polygons().size());
   for (const PolygonWithHoles& c : p.polygons()) {
@@ -46,7 +50,7 @@ PolygonSet fill_covered_holes(const PolygonSet& p, const PolygonSet& q, std::siz
       const bool covered = std::all_of(others.begin(), others.end(),
                                        [&](const Extent& o) { return o.width >= h.width || o.height >= h.height; });
       if (covered) {
-        if (filled) ++*filled;
+        ++dropped;
       } else {
         rings.push_back(hole.vertices());
       }
@@ -60,6 +64,8 @@ PolygonSet fill_covered_holes(const PolygonSet& p, const PolygonSet& q, std::siz
       out.push_back(std::move(r.value()));
     }
   }
+  if (dropped == 0) return std::nullopt;
+  if (filled) *filled += dropped;
   return PolygonSet(std::move(out));
 }
 

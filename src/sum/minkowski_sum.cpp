@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The decomposition pipeline (paper Section 2): decompose, sum every pair of pieces, take the union.
 #include <chrono>
+#include <optional>
 
 #include "msum/sum.hpp"
 #include "sum/hole_filter.hpp"
@@ -37,8 +38,10 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   const PredicateCounters before = predicate_counters();
 
   auto t0 = std::chrono::steady_clock::now();
-  const PolygonSet p_filled = detail::fill_covered_holes(p, q, &stats.holes_filled);
-  const PolygonSet q_filled = detail::fill_covered_holes(q, p_filled, &stats.holes_filled);
+  const std::optional<PolygonSet> p_fill = detail::fill_covered_holes(p, q, &stats.holes_filled);
+  const PolygonSet& p_filled = p_fill ? *p_fill : p;
+  const std::optional<PolygonSet> q_fill = detail::fill_covered_holes(q, p_filled, &stats.holes_filled);
+  const PolygonSet& q_filled = q_fill ? *q_fill : q;
   // An operand's error names it ("P" or "Q") for the caller to replace with a file name.
   auto naming = [](Error e, const char* operand) {
     if (e.file.empty()) e.file = operand;

@@ -2,6 +2,7 @@
 // Polygon model: validated grid polygons (with holes, and sets of them) and exact rational rings.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "msum/error.hpp"
@@ -89,6 +90,16 @@ struct RatPolygonWithHoles {
   RatRing outer;               ///< counter-clockwise
   std::vector<RatRing> holes;  ///< clockwise
   friend bool operator==(const RatPolygonWithHoles&, const RatPolygonWithHoles&) = default;
+};
+
+/// Exact isolated points and closed segments: the part of a closed set that bounds no area (a
+/// sum's tight set, the segment where two squares sharing an edge intersect). Segments are maximal,
+/// with ends in lexicographic order; both lists sorted lexicographically.
+struct PointsAndSegments {
+  std::vector<RatPoint> points;
+  std::vector<std::pair<RatPoint, RatPoint>> segments;
+  bool empty() const { return points.empty() && segments.empty(); }
+  friend bool operator==(const PointsAndSegments&, const PointsAndSegments&) = default;
 };
 
 /// The ring without repeated consecutive vertices and without vertices where it goes straight

@@ -22,12 +22,7 @@ enum class SumMethod { Auto, Decomposition, ReducedConvolution, FullConvolution 
 /// touches P without overlapping, inside the sum (a perfect fit in a pocket, a passage exactly as
 /// wide as Q). Segments are closed (an end may lie on the boundary of the sum) and maximal, with
 /// ends in lexicographic order; points are the isolated ones. Both lists sorted.
-struct TightSet {
-  std::vector<RatPoint> points;
-  std::vector<std::pair<RatPoint, RatPoint>> segments;
-  bool empty() const { return points.empty() && segments.empty(); }
-  friend bool operator==(const TightSet&, const TightSet&) = default;
-};
+using TightSet = PointsAndSegments;
 enum class UnionMethod { Arrangement, Incremental, DivideConquer };
 
 struct SumOptions {

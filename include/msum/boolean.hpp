@@ -11,11 +11,6 @@
 
 namespace msum {
 
-/// The value type of every operation: polygons with holes read as the union of their closed
-/// point sets (outer rings counter-clockwise, holes clockwise). Members may overlap or touch; a
-/// result is always canonical (polygon.hpp, canonicalize) and pairwise interior-disjoint.
-using RatPolygonSet = std::vector<RatPolygonWithHoles>;
-
 enum class BooleanOp { Union, Intersection, Difference, SymmetricDifference };
 
 /// "union", "intersection", "difference", "xor".
@@ -47,21 +42,12 @@ struct BooleanResult {
   BooleanStats stats;
 };
 
-/// op(A, B), exactly. A point is in A when its winding number over A's rings is positive, so
-/// overlapping members and any ring orientation mix that describes a set are accepted.
+/// op(A, B), exactly. Each member's outer ring counts +1 inside and each hole -1 (whatever their
+/// stored orientation), and a point is in A where the count is positive: overlapping or touching
+/// members are accepted, so any set of valid polygons with holes, a result included, is an input.
 BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op);
 
 /// The closed box [lo.x, hi.x] x [lo.y, hi.y] minus A (regularised); lo < hi in both coordinates.
 RatPolygonSet complement_in_box(const RatPolygonSet& a, const RatPoint& lo, const RatPoint& hi);
-
-// ---- Rigid motions (exact; results canonical) ---------------------------------------------
-
-RatPolygonSet translated(const RatPolygonSet& a, const RatPoint& offset);
-/// Point reflection through the origin, -A (the reflected robot of a configuration space).
-RatPolygonSet negated(const RatPolygonSet& a);
-/// Reflection in the y axis: (x, y) -> (-x, y).
-RatPolygonSet mirrored(const RatPolygonSet& a);
-/// Rotation by quarter_turns * 90 degrees counter-clockwise about the origin (any integer).
-RatPolygonSet rotated_90(const RatPolygonSet& a, int quarter_turns);
 
 }  // namespace msum

@@ -201,6 +201,11 @@ RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint&
 /// Twice the signed area of the triangle a, b, c (exact).
 mpq_class cross(const RatPoint& a, const RatPoint& b, const RatPoint& c);
 
+/// Compares, at the height of p, the x coordinates of the lines through a0, a1 and through b0,
+/// b1 (neither horizontal): Negative when the first is further west. Ray shooting in the planar
+/// map. Degree 3 over degree 1; exact rationals (callers first separate by bounding boxes).
+Sign compare_x_at_y(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1, const RatPoint& p);
+
 // ---- Instrumentation -----------------------------------------------------------------------
 
 /// Counts of predicate evaluations since the last reset (not thread-safe; msum is single-threaded).

@@ -115,9 +115,27 @@ RatPolygonWithHoles to_rat(const PolygonWithHoles& polygon);
 /// counter-clockwise, holes clockwise, each ring starting at its lexicographically smallest
 /// vertex, holes sorted, polygons sorted (rings compare by their vertex sequences).
 void canonicalize(RatRing& ring, bool counter_clockwise);
+/// Orientation of a simple ring (at least three vertices, not all collinear), by one orientation
+/// predicate at its lexicographically smallest vertex (the exact area only for a spike there).
+bool is_counter_clockwise(const RatRing& ring);
 void canonicalize(std::vector<RatPolygonWithHoles>& polygons);
 
 /// Exact area of a set of rational polygons with holes (outer minus holes, summed).
 mpq_class area(const std::vector<RatPolygonWithHoles>& polygons);
+
+/// The value type of Boolean operations, sums and every other operation on exact sets: polygons
+/// with holes read as the union of their closed point sets (outer rings counter-clockwise, holes
+/// clockwise). Results are canonical and pairwise interior-disjoint.
+using RatPolygonSet = std::vector<RatPolygonWithHoles>;
+
+// ---- Rigid motions (exact; results canonical) ---------------------------------------------
+
+RatPolygonSet translated(const RatPolygonSet& a, const RatPoint& offset);
+/// Point reflection through the origin, -A (the reflected robot of a configuration space).
+RatPolygonSet negated(const RatPolygonSet& a);
+/// Reflection in the y axis: (x, y) -> (-x, y).
+RatPolygonSet mirrored(const RatPolygonSet& a);
+/// Rotation by quarter_turns * 90 degrees counter-clockwise about the origin (any integer).
+RatPolygonSet rotated_90(const RatPolygonSet& a, int quarter_turns);
 
 }  // namespace msum

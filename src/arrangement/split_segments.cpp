@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
-// Cuts weighted segments at all mutual intersections (paper Section 2, arrangement algorithm).
+// Cuts labelled weighted segments at all mutual intersections (paper Section 2, arrangement algorithm).
 //
 // Steps: (1) orient every segment from its lexicographically smaller endpoint (endpoints are
-// indices into a point pool); (2) sweep the segments in order of the left end of their bounding
+// indices into a point pool), and its support line the same way; (2) sweep the segments in order of the left end of their bounding
 // box and test each pair whose boxes overlap exactly, recording on each segment the points that
 // split it: endpoints of the other segment (T-junctions, overlaps) without any construction,
 // and a constructed point only for a proper crossing; (3) sort the pool lexicographically and
 // merge equal points into vertices, so vertex indices follow the lexicographic order; (4) cut
-// each segment at its sorted split vertices and merge equal edges, summing their weights.
+// each segment at its sorted split vertices and merge equal edges, adding up each label's
+// multiplicities per direction; the lowest-numbered input segment on an edge is its support.
+// Side tests and crossings use the support lines: for pieces of input edges these are the
+// input's own small integers, so the fixed-width paths of the kernel apply.
 // Time O(n log n + B + I log I) for n segments, B overlapping box pairs, I intersections.
 #include <algorithm>
 #include <cmath>
@@ -21,8 +24,11 @@ namespace msum::detail {
 namespace {
 
 struct Seg {
-  std::uint32_t a, b;  // pool indices, a < b lexicographically
-  std::int32_t w;
+  std::uint32_t a, b;    // pool indices, a < b lexicographically
+  std::uint32_t l0, l1;  // pool indices spanning its line, l0 < l1 lexicographically
+  std::int32_t w;        // multiplicity a -> b (negative: b -> a)
+  std::uint32_t label;
+  std::uint32_t input;   // index in the input list
   double xlo, xhi, ylo, yhi;  // enclosing box, widened past the approximation error
 };
 
@@ -33,12 +39,15 @@ double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 }  // namespace
 
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input,
-                           bool keep_cancelled) {
+                           std::uint32_t labels, bool drop_cancelled) {
   SplitResult out;
+  out.labels = labels;
   std::vector<Seg> segs;
   segs.reserve(input.size());
-  for (const IndexedSegment& s : input) {
+  for (std::uint32_t k = 0; k < input.size(); ++k) {
+    const IndexedSegment& s = input[k];
     if (s.weight == 0) continue;
+    MSUM_CHECK(s.label < labels);
     const RatPoint &p = pool[s.source], &q = pool[s.target];
     Sign order = compare_xy(p, q);
     if (order == Sign::Zero) continue;
@@ -47,6 +56,16 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     g.a = forward ? s.source : s.target;
     g.b = forward ? s.target : s.source;
     g.w = forward ? s.weight : -s.weight;
+    g.label = s.label;
+    g.input = k;
+    if (s.line0 == kSameLine) {
+      g.l0 = g.a;
+      g.l1 = g.b;
+    } else {
+      const bool line_forward = compare_xy(pool[s.line0], pool[s.line1]) == Sign::Negative;
+      g.l0 = line_forward ? s.line0 : s.line1;
+      g.l1 = line_forward ? s.line1 : s.line0;
+    }
     g.xlo = down(std::min(p.fx(), q.fx()));
     g.xhi = up(std::max(p.fx(), q.fx()));
     g.ylo = down(std::min(p.fy(), q.fy()));
@@ -73,7 +92,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
         const std::uint32_t q = shared == sj.a ? sj.b : sj.a;
         if (p == q) continue;  // the same segment twice: merged later
         const RatPoint &ps = pool[shared], &pp = pool[p], &pq = pool[q];
-        if (orientation(ps, pp, pq) != Sign::Zero || dot_sign(ps, pp, pq) != Sign::Positive) continue;
+        if (orientation(pool[si.l0], pool[si.l1], pq) != Sign::Zero || dot_sign(ps, pp, pq) != Sign::Positive) continue;
         // Both run from the shared end in one direction: the lexicographic order along it.
         const bool increasing = shared == si.a;  // from the smaller end towards larger points
         const bool p_nearer = (compare_xy(pp, pq) == Sign::Negative) == increasing;
@@ -85,9 +104,10 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
         continue;
       }
       const RatPoint &a = pool[si.a], &b = pool[si.b], &c = pool[sj.a], &d = pool[sj.b];
-      const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+      const RatPoint &la0 = pool[si.l0], &la1 = pool[si.l1], &lc0 = pool[sj.l0], &lc1 = pool[sj.l1];
+      const Sign o1 = orientation(la0, la1, c), o2 = orientation(la0, la1, d);
       if (o1 != Sign::Zero && o1 == o2) continue;
-      const Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+      const Sign o3 = orientation(lc0, lc1, a), o4 = orientation(lc0, lc1, b);
       if (o3 != Sign::Zero && o3 == o4) continue;
       if (o1 == Sign::Zero && o2 == Sign::Zero) {
         // Collinear: each segment is cut by the other's endpoints that lie inside it.
@@ -108,7 +128,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
       }
       ++out.crossings;
       const auto p = static_cast<std::uint32_t>(pool.size());
-      pool.push_back(line_intersection(a, b, c, d));
+      pool.push_back(line_intersection(la0, la1, lc0, lc1));
       splits.emplace_back(i, p);
       splits.emplace_back(j, p);
     }
@@ -130,7 +150,12 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
   // Cut each segment at its split vertices (ascending ids = along the segment).
   for (auto& s : splits) s.second = vertex_of[s.second];
   std::sort(splits.begin(), splits.end());
-  std::vector<std::pair<std::uint64_t, std::int32_t>> pieces;
+  struct Piece {
+    std::uint64_t key;  // (u << 32) | v
+    std::uint32_t seg;  // index into segs
+    bool operator<(const Piece& o) const { return key != o.key ? key < o.key : seg < o.seg; }
+  };
+  std::vector<Piece> pieces;
   pieces.reserve(segs.size() + splits.size());
   std::vector<std::uint32_t> cut;
   std::size_t k = 0;
@@ -143,15 +168,26 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     cut.erase(std::unique(cut.begin(), cut.end()), cut.end());
     MSUM_CHECK(cut.front() == vertex_of[segs[i].a] && cut.back() == vertex_of[segs[i].b]);
     for (std::size_t t = 0; t + 1 < cut.size(); ++t) {
-      pieces.emplace_back((static_cast<std::uint64_t>(cut[t]) << 32) | cut[t + 1], segs[i].w);
+      pieces.push_back({(static_cast<std::uint64_t>(cut[t]) << 32) | cut[t + 1], i});
     }
   }
   std::sort(pieces.begin(), pieces.end());
+  std::vector<std::uint32_t> counts(2 * labels);
   for (std::size_t t = 0; t < pieces.size();) {
-    std::uint64_t key = pieces[t].first;
-    std::int32_t w = 0;
-    for (; t < pieces.size() && pieces[t].first == key; ++t) w += pieces[t].second;
-    if (w != 0 || keep_cancelled) out.edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), w});
+    const std::uint64_t key = pieces[t].key;
+    std::fill(counts.begin(), counts.end(), 0u);
+    std::uint32_t support = UINT32_MAX;
+    for (; t < pieces.size() && pieces[t].key == key; ++t) {
+      const Seg& g = segs[pieces[t].seg];
+      if (g.w > 0) counts[2 * g.label] += static_cast<std::uint32_t>(g.w);
+      else counts[2 * g.label + 1] += static_cast<std::uint32_t>(-g.w);
+      support = std::min(support, g.input);
+    }
+    bool cancelled = true;
+    for (std::uint32_t l = 0; l < labels && cancelled; ++l) cancelled = counts[2 * l] == counts[2 * l + 1];
+    if (cancelled && drop_cancelled) continue;
+    out.edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), support});
+    out.counts.insert(out.counts.end(), counts.begin(), counts.end());
   }
   return out;
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Private: cut weighted segments at all their mutual intersections into weighted edges.
+// Private: cut labelled weighted segments at all their mutual intersections into map edges.
 #pragma once
 
 #include <cstdint>
@@ -9,31 +9,41 @@
 
 namespace msum::detail {
 
-/// An edge of the arrangement between vertices u < v (lexicographic order, which is also the
-/// order of vertex indices); weight is coverage(left of u->v) - coverage(right).
+/// An edge between vertices u < v (lexicographic order, which is also the order of vertex
+/// indices), lying on input segment `support`.
 struct SplitEdge {
   std::uint32_t u, v;
-  std::int32_t weight;
+  std::uint32_t support;
 };
 
 struct SplitResult {
-  std::vector<RatPoint> vertices;  ///< sorted lexicographically, distinct
-  std::vector<SplitEdge> edges;    ///< sorted by (u, v), distinct, non-zero weight
+  std::uint32_t labels = 1;
+  std::vector<RatPoint> vertices;    ///< sorted lexicographically, distinct
+  std::vector<SplitEdge> edges;      ///< sorted by (u, v), distinct
+  /// Per edge and label: multiplicity u -> v, then v -> u (counts[(e * labels + l) * 2 + k]).
+  std::vector<std::uint32_t> counts;
   std::size_t candidate_pairs = 0;
   std::size_t crossings = 0;
 };
 
-/// A segment between two points of a pool, by index; weight as in WeightedSegment.
+inline constexpr std::uint32_t kSameLine = UINT32_MAX;
+
+/// A segment between two points of a pool, by index, with the weight and label of
+/// WeightedSegment. It lies on the line through pool points line0, line1 (kSameLine: its own
+/// ends); orientation tests and crossings are computed from that line, so a piece of an input
+/// edge (whose ends may be constructed rationals) keeps the input edge's small integers.
 struct IndexedSegment {
   std::uint32_t source, target;
-  std::int32_t weight;
+  std::int32_t weight = 1;
+  std::uint32_t label = 0;
+  std::uint32_t line0 = kSameLine, line1 = kSameLine;
 };
 
 /// Finds every intersection among the segments (bounding-box sweep over x, then exact tests),
-/// splits the segments there, merges overlapping pieces by summing weights, and drops pieces
-/// whose weights cancel unless `keep_cancelled`. `pool` holds the endpoints (it is consumed;
-/// repeats are allowed).
+/// splits the segments there and merges overlapping pieces, adding up each label's
+/// multiplicities per direction. With `drop_cancelled`, pieces whose multiplicities cancel for
+/// every label are dropped. `pool` holds the endpoints (it is consumed; repeats are allowed).
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& segments,
-                           bool keep_cancelled = false);
+                           std::uint32_t labels, bool drop_cancelled);
 
 }  // namespace msum::detail

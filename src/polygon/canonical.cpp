@@ -57,13 +57,22 @@ bool polygon_less(const RatPolygonWithHoles& a, const RatPolygonWithHoles& b) {
 
 }  // namespace
 
+bool is_counter_clockwise(const RatRing& ring) {
+  // At the smallest vertex both neighbours lie to its right (or straight above): the turn there
+  // is the ring's orientation unless the three are collinear (a spike), which only the area decides.
+  const std::size_t n = ring.size();
+  const std::size_t m = static_cast<std::size_t>(std::min_element(ring.begin(), ring.end(), RatPointLess{}) - ring.begin());
+  const Sign turn = orientation(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]);
+  if (turn != Sign::Zero) return turn == Sign::Positive;
+  return sgn(twice_signed_area(ring)) > 0;
+}
+
 void canonicalize(RatRing& ring, bool counter_clockwise) {
   remove_collinear(ring);
   if (ring.size() < 3) return;  // nothing left to orient: the ring had no area
-  int s = sgn(twice_signed_area(ring));
-  if ((counter_clockwise && s < 0) || (!counter_clockwise && s > 0)) std::reverse(ring.begin(), ring.end());
   auto smallest = std::min_element(ring.begin(), ring.end(), RatPointLess{});
   std::rotate(ring.begin(), smallest, ring.end());
+  if (is_counter_clockwise(ring) != counter_clockwise) std::reverse(ring.begin() + 1, ring.end());
 }
 
 RatRing without_straight_vertices(const RatRing& ring) {

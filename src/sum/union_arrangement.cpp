@@ -3,7 +3,7 @@
 //
 // All piece edges go into one exact arrangement with weight +1 (pieces are counter-clockwise),
 // so a face's coverage counts the pieces containing it; the boundary of the covered region is
-// read off and assembled into polygons with holes. Cost O((k + I) log(k + I)) for k edges and I
+// read off and assembled into polygons with holes by the map's faces (no point location). Cost O((k + I) log(k + I)) for k edges and I
 // intersections among all pieces, inner ones included.
 #include "msum/arrangement.hpp"
 #include "msum/sum.hpp"
@@ -32,7 +32,9 @@ std::vector<RatPolygonWithHoles> union_of_convex(const std::vector<ConvexPiece>&
       edges->emplace_back(v[arr.halfedges()[h].origin], v[arr.target(static_cast<std::uint32_t>(h))]);
     }
   }
-  return detail::assemble_polygons(detail::boundary_rings(arr));
+  std::vector<char> covered(arr.faces().size());
+  for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = arr.winding(f, 0) > 0;
+  return arr.region_polygons(covered);
 }
 
 }  // namespace msum

@@ -10,6 +10,7 @@ namespace msum {
 namespace {
 
 using Rect = std::vector<Point>;
+constexpr PlanarMapOptions kDropCancelled{1, true};
 
 void add_ring(std::vector<WeightedSegment>& s, const std::vector<Point>& ring, int weight = 1) {
   for (std::size_t i = 0; i < ring.size(); ++i) s.push_back({ring[i], ring[(i + 1) % ring.size()], weight});
@@ -34,7 +35,7 @@ TEST(Arrangement, TwoOverlappingSquaresGiveOneOctagonalBoundary) {
   std::vector<WeightedSegment> s;
   add_ring(s, rect(0, 0, 2, 2));
   add_ring(s, rect(1, 1, 3, 3));
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   auto cycles = a.boundary_cycles();
   ASSERT_EQ(cycles.size(), 1u);
   EXPECT_EQ(cycles[0].size(), 8u);  // 6 corners plus the two crossings (1/2 of each is a corner)
@@ -49,7 +50,7 @@ TEST(Arrangement, SharedEdgeWithOppositeWeightsCancels) {
   std::vector<WeightedSegment> s;
   add_ring(s, rect(0, 0, 1, 1));
   add_ring(s, rect(1, 0, 2, 1));
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   EXPECT_EQ(a.edge_count(), 6u);  // the shared edge 1,0-1,1 cancels
   auto cycles = a.boundary_cycles();
   ASSERT_EQ(cycles.size(), 1u);
@@ -60,7 +61,7 @@ TEST(Arrangement, CollinearOverlapPartialIsSplitAndSummed) {
   std::vector<WeightedSegment> s;
   add_ring(s, rect(0, 0, 4, 2));
   add_ring(s, rect(1, 0, 3, 1));  // shares part of the bottom edge, same direction
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   std::int32_t max_weight = 0;
   for (const auto& h : a.halfedges()) max_weight = std::max(max_weight, h.weight);
   EXPECT_EQ(max_weight, 2);  // the common part of the bottom edge
@@ -71,7 +72,7 @@ TEST(Arrangement, SquaresTouchingAtACornerGiveTwoCycles) {
   std::vector<WeightedSegment> s;
   add_ring(s, rect(0, 0, 1, 1));
   add_ring(s, rect(1, 1, 2, 2));
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   auto c = cycles_of(a);
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].size(), 4u);
@@ -84,7 +85,7 @@ TEST(Arrangement, FrameOfFourRectanglesHasOuterAndHole) {
   add_ring(s, rect(0, 2, 3, 3));
   add_ring(s, rect(0, 0, 1, 3));
   add_ring(s, rect(2, 0, 3, 3));
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   auto cycles = a.boundary_cycles();
   ASSERT_EQ(cycles.size(), 2u);
 }
@@ -93,7 +94,7 @@ TEST(Arrangement, NestedComponentInsideCoveredFaceAddsNoBoundary) {
   std::vector<WeightedSegment> s;
   add_ring(s, rect(0, 0, 10, 10));
   add_ring(s, rect(3, 3, 5, 5));  // strictly inside, touching nothing
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   EXPECT_EQ(a.component_count(), 2u);
   auto cycles = a.boundary_cycles();
   ASSERT_EQ(cycles.size(), 1u);
@@ -107,7 +108,7 @@ TEST(Arrangement, IslandInsideAHoleIsItsOwnOuterRing) {
   add_ring(s, rect(0, 0, 1, 9));
   add_ring(s, rect(8, 0, 9, 9));
   add_ring(s, rect(4, 4, 5, 5));  // island in the hole
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   EXPECT_EQ(a.component_count(), 2u);
   EXPECT_EQ(a.boundary_cycles().size(), 3u);
 }
@@ -118,7 +119,7 @@ TEST(Arrangement, HoleTouchingOuterBoundaryAtAVertexIsSplitThere) {
   add_ring(s, {{0, 0}, {2, 0}, {1, 2}});
   add_ring(s, {{2, 0}, {4, 0}, {3, 2}});
   add_ring(s, rect(0, 1, 4, 3));
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   // Covered region: the outer ring and a hole (2,0 5/2,1 3/2,1) that touches it at (2,0).
   auto c = cycles_of(a);
   ASSERT_EQ(c.size(), 2u);
@@ -132,7 +133,7 @@ TEST(Arrangement, PiecesTouchingOnlyAtPointsStayApartAroundAPocket) {
   add_ring(s, {{0, 0}, {2, 0}, {1, 2}});
   add_ring(s, {{2, 0}, {4, 0}, {3, 2}});
   add_ring(s, rect(0, 2, 4, 3));
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   auto c = cycles_of(a);
   ASSERT_EQ(c.size(), 3u);
 }
@@ -143,7 +144,7 @@ TEST(Arrangement, ThreeSegmentsThroughOnePointMakeOneVertex) {
   add_ring(s, {{-2, -2}, {2, 2}, {-2, 2}});
   add_ring(s, {{2, -2}, {-2, 2}, {-3, -1}});
   add_ring(s, {{0, -3}, {1, 3}, {-1, 3}});
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   std::size_t at_origin = 0;
   for (const auto& v : a.vertices()) at_origin += v == RatPoint(Point{0, 0});
   EXPECT_EQ(at_origin, 1u);
@@ -157,7 +158,7 @@ TEST(Arrangement, ThreeCrossingsAtOneRationalPointMergeIntoOneVertex) {
   add_ring(s, {{0, 0}, {1, 1}, {0, 1}});
   add_ring(s, {{1, 0}, {0, 1}, {0, 0}});
   add_ring(s, {{0, -1}, {1, 2}, {0, 2}});
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   std::size_t at_half = 0;
   for (const auto& v : a.vertices()) at_half += v == RatPoint(mpq_class(1, 2), mpq_class(1, 2));
   EXPECT_EQ(at_half, 1u);
@@ -170,7 +171,7 @@ TEST(Arrangement, RationalCrossingIsExact) {
   std::vector<WeightedSegment> s;
   add_ring(s, {{0, 0}, {3, 0}, {0, 1}});
   add_ring(s, {{1, 0}, {2, 0}, {2, 2}});
-  Arrangement a(s);
+  Arrangement a(s, kDropCancelled);
   bool found = false;
   for (const auto& v : a.vertices()) found |= v == RatPoint(mpq_class(9, 7), mpq_class(4, 7));
   EXPECT_TRUE(found) << "the crossing of (3,0)-(0,1) with (2,2)-(1,0) is (9/7, 4/7)";
@@ -208,7 +209,7 @@ TEST(Arrangement, RingAndSegmentInputsAgree) {
     ptrs.push_back(&r);
     for (std::size_t i = 0; i < r.size(); ++i) segs.push_back({r[i], r[(i + 1) % r.size()], 1});
   }
-  Arrangement from_rings(ptrs), from_segments(segs);
+  Arrangement from_rings(ptrs), from_segments(segs, kDropCancelled);
   ASSERT_EQ(from_rings.vertices().size(), from_segments.vertices().size());
   for (std::size_t i = 0; i < from_rings.vertices().size(); ++i) {
     EXPECT_EQ(from_rings.vertices()[i], from_segments.vertices()[i]);

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: Apache-2.0
+// Boolean operations on exact polygon sets as face filters of a two-label planar map.
+//
+// A's rings carry label 0 and B's label 1, outer rings counter-clockwise (+1 inside) and holes
+// clockwise, so a face lies in A exactly when label 0's winding there is positive. The result's
+// faces are those where op(in A, in B) holds; its polygons are that region's boundary
+// (PlanarMap::region_polygons). Lower-dimensional parts: an edge or vertex belongs to the closed
+// set A when a face beside it does; where op holds for the closed sets at an edge or vertex that
+// has no result face beside it, it is a degenerate part of the result (only intersections have
+// them: see boolean.hpp).
+#include <chrono>
+
+#include "msum/arrangement.hpp"
+#include "msum/boolean.hpp"
+#include "msum/error.hpp"
+
+namespace msum {
+
+std::string_view to_string(BooleanOp op) {
+  switch (op) {
+    case BooleanOp::Union: return "union";
+    case BooleanOp::Intersection: return "intersection";
+    case BooleanOp::Difference: return "difference";
+    case BooleanOp::SymmetricDifference: return "xor";
+  }
+  return "?";
+}
+
+std::optional<BooleanOp> parse_boolean_op(std::string_view name) {
+  for (BooleanOp op : kAllBooleanOps)
+    if (to_string(op) == name) return op;
+  return std::nullopt;
+}
+
+namespace {
+
+bool apply(BooleanOp op, bool a, bool b) {
+  switch (op) {
+    case BooleanOp::Union: return a || b;
+    case BooleanOp::Intersection: return a && b;
+    case BooleanOp::Difference: return a && !b;
+    case BooleanOp::SymmetricDifference: return a != b;
+  }
+  return false;
+}
+
+void add_ring(std::vector<WeightedSegment>& out, const RatRing& ring, bool outer, std::uint32_t label) {
+  if (ring.size() < 3) return;
+  const int w = is_counter_clockwise(ring) == outer ? 1 : -1;
+  for (std::size_t i = 0; i < ring.size(); ++i) out.push_back({ring[i], ring[(i + 1) % ring.size()], w, label});
+}
+
+void add_set(std::vector<WeightedSegment>& out, const RatPolygonSet& set, std::uint32_t label) {
+  for (const RatPolygonWithHoles& p : set) {
+    add_ring(out, p.outer, true, label);
+    for (const RatRing& h : p.holes) add_ring(out, h, false, label);
+  }
+}
+
+}  // namespace
+
+BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<WeightedSegment> segments;
+  add_set(segments, a, 0);
+  add_set(segments, b, 1);
+  const PlanarMap map(segments, PlanarMap::Options{2, /*drop_cancelled=*/true});
+
+  const std::size_t nf = map.faces().size();
+  std::vector<char> in_a(nf), in_b(nf), in(nf);
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    in_a[f] = map.winding(f, 0) > 0;
+    in_b[f] = map.winding(f, 1) > 0;
+    in[f] = apply(op, in_a[f], in_b[f]);
+  }
+  BooleanResult result;
+  result.polygons = map.region_polygons(in);
+
+  const auto& he = map.halfedges();
+  std::vector<char> edge_in(map.edge_count(), 0), vertex_in(map.vertices().size(), 0);
+  std::vector<char> vertex_a(map.vertices().size(), 0), vertex_b(vertex_a), vertex_result(vertex_a);
+  for (std::uint32_t h = 0; h < he.size(); ++h) {
+    const std::uint32_t f = he[h].face;
+    vertex_a[he[h].origin] |= in_a[f];
+    vertex_b[he[h].origin] |= in_b[f];
+    vertex_result[he[h].origin] |= in[f];
+  }
+  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
+    const std::uint32_t f = he[2 * e].face, g = he[2 * e + 1].face;
+    edge_in[e] = !in[f] && !in[g] && apply(op, in_a[f] || in_a[g], in_b[f] || in_b[g]);
+  }
+  for (std::uint32_t v = 0; v < vertex_in.size(); ++v) {
+    vertex_in[v] = !vertex_result[v] && apply(op, vertex_a[v], vertex_b[v]);
+  }
+  result.degenerate = map.points_and_segments(edge_in, vertex_in);
+
+  BooleanStats& s = result.stats;
+  s.input_segments = segments.size();
+  s.arrangement_vertices = map.vertex_count();
+  s.arrangement_edges = map.edge_count();
+  s.arrangement_faces = map.bounded_face_count();
+  for (const RatPolygonWithHoles& p : result.polygons) {
+    s.output_vertices += p.outer.size();
+    for (const RatRing& h : p.holes) s.output_vertices += h.size();
+    s.holes += p.holes.size();
+  }
+  s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+RatPolygonSet complement_in_box(const RatPolygonSet& a, const RatPoint& lo, const RatPoint& hi) {
+  MSUM_CHECK(compare_x(lo, hi) == Sign::Negative && compare_y(lo, hi) == Sign::Negative);
+  const RatPolygonWithHoles box{{lo, RatPoint(hi.x(), lo.y()), hi, RatPoint(lo.x(), hi.y())}, {}};
+  return boolean_operation({box}, a, BooleanOp::Difference).polygons;
+}
+
+}  // namespace msum

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: Apache-2.0
+// Boundary cycles of a region of faces: the edges with the region on one side only, as rings.
+#include <unordered_map>
+
+#include "msum/arrangement.hpp"
+
+namespace msum {
+
+namespace {
+
+// A face's boundary walk visits a vertex twice where the region touches itself (a hole touching
+// the outer boundary, two holes touching). Cuts such a walk into simple rings: each loop between
+// two visits of one vertex becomes a ring of its own.
+void split_at_repeated_vertices(const std::vector<std::uint32_t>& walk, std::vector<std::vector<std::uint32_t>>& rings,
+                                const std::vector<PlanarMap::Halfedge>& halfedges) {
+  std::vector<std::uint32_t> stack;  // halfedges
+  std::unordered_map<std::uint32_t, std::size_t> at;  // origin vertex -> position in stack
+  for (std::uint32_t h : walk) {
+    const std::uint32_t v = halfedges[h].origin;
+    auto it = at.find(v);
+    if (it == at.end()) {
+      at.emplace(v, stack.size());
+      stack.push_back(h);
+      continue;
+    }
+    const std::size_t k = it->second;
+    // The loop is stack[k ..] (from v back to v); h leaves v again and takes its place.
+    std::vector<std::uint32_t> loop(stack.begin() + static_cast<std::ptrdiff_t>(k), stack.end());
+    for (std::size_t i = k + 1; i < stack.size(); ++i) at.erase(halfedges[stack[i]].origin);
+    stack.resize(k);
+    stack.push_back(h);
+    rings.push_back(std::move(loop));
+  }
+  rings.push_back(std::move(stack));
+}
+
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_cycles() const {
+  std::vector<char> in(faces_.size());
+  for (std::size_t f = 0; f < faces_.size(); ++f) in[f] = winding(static_cast<std::uint32_t>(f), 0) > 0;
+  return boundary_cycles(in);
+}
+
+std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_cycles(const std::vector<char>& in) const {
+  std::vector<std::vector<std::uint32_t>> cycles = boundary_halfedge_cycles(in);
+  for (auto& c : cycles)
+    for (std::uint32_t& h : c) h = halfedges_[h].origin;
+  return cycles;
+}
+
+std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_halfedge_cycles(const std::vector<char>& in) const {
+  auto is_boundary = [&](std::uint32_t h) {
+    return in[halfedges_[h].face] && !in[halfedges_[halfedges_[h].twin].face];
+  };
+  std::vector<std::vector<std::uint32_t>> cycles;
+  std::vector<char> used(halfedges_.size(), 0);
+  for (std::uint32_t h0 = 0; h0 < halfedges_.size(); ++h0) {
+    if (used[h0] || !is_boundary(h0)) continue;
+    std::vector<std::uint32_t> ring;
+    std::uint32_t h = h0;
+    do {
+      used[h] = 1;
+      ring.push_back(h);
+      // Rotate clockwise around the target from twin(h) to the first boundary halfedge.
+      const std::uint32_t t = halfedges_[h].twin;
+      const std::uint32_t v = halfedges_[t].origin;
+      std::uint32_t k = position_[t];
+      std::uint32_t g;
+      do {
+        k = k == first_[v] ? first_[v + 1] - 1 : k - 1;
+        g = out_[k];
+      } while (!is_boundary(g));
+      h = g;
+    } while (h != h0);
+    split_at_repeated_vertices(ring, cycles, halfedges_);
+  }
+  return cycles;
+}
+
+}  // namespace msum

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: Apache-2.0
+// Planar map queries: ray shooting, exact point location, certified interior points of faces.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "arrangement/planar_map_internal.hpp"
+#include "msum/error.hpp"
+
+namespace msum {
+
+namespace detail {
+
+namespace {
+
+// RatPoint approximations are within 2^-51 relative of the exact value (2^-49 leaves room).
+double down(double v) { return v - std::fabs(v) * 0x1p-49 - 0x1p-1000; }
+double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
+
+struct RayEdge {
+  std::uint32_t lo, hi;  // vertex indices, lo below hi
+  std::uint32_t down;    // halfedge hi -> lo
+  double xlo, xhi;       // x range, widened
+};
+
+// True when edge a is hit before edge b by the ray west from p (its crossing is further east),
+// both crossing the ray west of p.
+bool nearer(const std::vector<RatPoint>& v, const RayEdge& a, const RayEdge& b, const RatPoint& p) {
+  if (a.xlo > b.xhi) return true;
+  if (a.xhi < b.xlo) return false;
+  const Sign s = compare_x_at_y(v[a.lo], v[a.hi], v[b.lo], v[b.hi], p);
+  if (s != Sign::Zero) return s == Sign::Positive;
+  // They meet at height p.y, at their common lower end: compare just above it.
+  MSUM_CHECK(a.lo == b.lo);
+  return orientation(v[a.lo], v[b.hi], v[a.hi]) == Sign::Negative;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins) {
+  const std::vector<RatPoint>& v = map.vertices();
+  const auto& he = map.halfedges();
+  std::vector<RayEdge> edges;
+  edges.reserve(map.edge_count());
+  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
+    const std::uint32_t a = he[2 * e].origin, b = he[2 * e + 1].origin;
+    const Sign dy = compare_y(v[a], v[b]);
+    if (dy == Sign::Zero) continue;  // horizontal edges never count (half-open rule)
+    const bool a_low = dy == Sign::Negative;
+    RayEdge r;
+    r.lo = a_low ? a : b;
+    r.hi = a_low ? b : a;
+    r.down = a_low ? 2 * e + 1 : 2 * e;
+    r.xlo = down(std::min(v[a].fx(), v[b].fx()));
+    r.xhi = up(std::max(v[a].fx(), v[b].fx()));
+    edges.push_back(r);
+  }
+  std::sort(edges.begin(), edges.end(),
+            [&](const RayEdge& x, const RayEdge& y) { return compare_y(v[x.lo], v[y.lo]) == Sign::Negative; });
+  std::vector<std::uint32_t> order(origins.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t x, std::uint32_t y) { return compare_y(origins[x], origins[y]) == Sign::Negative; });
+
+  std::vector<std::uint32_t> hits(origins.size(), PlanarMap::kNone);
+  std::vector<std::uint32_t> active;  // indices into edges
+  std::size_t next = 0;
+  for (std::uint32_t q : order) {
+    const RatPoint& p = origins[q];
+    while (next < edges.size() && compare_y(v[edges[next].lo], p) != Sign::Positive) active.push_back(next++);
+    const RayEdge* best = nullptr;
+    for (std::size_t k = 0; k < active.size();) {
+      const RayEdge& r = edges[active[k]];
+      if (compare_y(v[r.hi], p) != Sign::Positive) {  // ends at or below p.y: done for good
+        active[k] = active.back();
+        active.pop_back();
+        continue;
+      }
+      ++k;
+      if (r.xlo > p.fx() && compare_x(v[r.lo], p) == Sign::Positive && compare_x(v[r.hi], p) == Sign::Positive) continue;
+      // Zero: the edge starts at p (callers exclude points inside edges), so just above p it is at
+      // or east of p; Positive: p lies west of the edge.
+      if (orientation(v[r.lo], v[r.hi], p) != Sign::Negative) continue;
+      if (!best || nearer(v, r, *best, p)) best = &r;
+    }
+    if (best) hits[q] = best->down;
+  }
+  return hits;
+}
+
+}  // namespace detail
+
+MapLocation PlanarMap::locate(const RatPoint& p) const {
+  const auto it = std::lower_bound(vertices_.begin(), vertices_.end(), p, RatPointLess{});
+  if (it != vertices_.end() && compare_xy(*it, p) == Sign::Zero) {
+    const auto vi = static_cast<std::uint32_t>(it - vertices_.begin());
+    if (first_[vi + 1] > first_[vi]) return {MapLocation::Kind::Vertex, vi};
+  }
+  for (std::uint32_t e = 0; e < edge_count(); ++e) {
+    if (in_segment_interior(p, vertices_[halfedges_[2 * e].origin], vertices_[halfedges_[2 * e + 1].origin])) {
+      return {MapLocation::Kind::Edge, e};
+    }
+  }
+  const std::uint32_t h = detail::shoot_west(*this, {p})[0];
+  return {MapLocation::Kind::Face, h == kNone ? 0u : halfedges_[h].face};
+}
+
+RatPoint PlanarMap::interior_point(std::uint32_t face) const {
+  MSUM_CHECK(face > 0 && face < faces_.size());
+  // The lexicographically smallest vertex v of the outer cycle is a convex corner of the face.
+  const std::uint32_t start = faces_[face].outer;
+  std::uint32_t h_out = start;
+  for (std::uint32_t g = halfedges_[start].next; g != start; g = halfedges_[g].next) {
+    if (halfedges_[g].origin < halfedges_[h_out].origin) h_out = g;
+  }
+  std::uint32_t h_in = h_out;
+  while (halfedges_[h_in].next != h_out) h_in = halfedges_[h_in].next;
+  const std::uint32_t vi = halfedges_[h_out].origin, ai = target(h_out), bi = halfedges_[h_in].origin;
+  const RatPoint &v = vertices_[vi], &a = vertices_[ai], &b = vertices_[bi];
+  MSUM_CHECK(orientation(v, a, b) == Sign::Positive);
+  // No edge crosses v-a or b-v, and no edge leaves v into the corner; an edge that meets the open
+  // triangle v, a, b has an end in the closed triangle. With none there, the triangle lies in the
+  // face. Otherwise the end c furthest from line a-b sees v: every edge inside the triangle is at
+  // most as far from a-b as c, so the open segment v-c meets none, and its midpoint is inside.
+  const RatPoint* c = nullptr;
+  for (std::uint32_t w = 0; w < vertices_.size(); ++w) {
+    if (w == vi || w == ai || w == bi || first_[w + 1] == first_[w]) continue;
+    const RatPoint& p = vertices_[w];
+    if (orientation(v, a, p) == Sign::Negative || orientation(a, b, p) == Sign::Negative ||
+        orientation(b, v, p) == Sign::Negative) {
+      continue;
+    }
+    if (!c || cross_sign(a, b, *c, p) == Sign::Positive) c = &p;
+  }
+  if (!c) return RatPoint((v.x() + a.x() + b.x()) / 3, (v.y() + a.y() + b.y()) / 3);
+  return RatPoint((v.x() + c->x()) / 2, (v.y() + c->y()) / 2);
+}
+
+}  // namespace msum

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: Apache-2.0
+// Private: ray shooting in a planar map, shared by face construction and point location.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "msum/arrangement.hpp"
+
+namespace msum::detail {
+
+/// For each origin p, the first edge hit by the ray from p going west at height p.y + epsilon
+/// (symbolically perturbed upward: an edge counts when its lower end is at or below p.y and its
+/// upper end above), as its downward halfedge, whose left face is the face just west of p; or
+/// PlanarMap::kNone when the ray hits nothing. No origin may lie on an edge's interior. Uses the
+/// vertices and the halfedges' origin and twin only. A sweep upward over the origins keeps the
+/// edges spanning the current height; each query scans them: O((E + Q) log + sum of spans).
+std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins);
+
+}  // namespace msum::detail

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: Apache-2.0
+// Regions of a planar map as polygons with holes, and chosen edges as maximal segments.
+//
+// A region is a set of faces. Faces joined across edges with the region on both sides form its
+// connected parts; each part has exactly one counter-clockwise boundary ring (after the
+// boundary walk is cut where it touches itself) and its clockwise rings are its holes. The
+// face on the left of a ring's first halfedge names its part, so holes are assigned without
+// point location. A ring's orientation is decided by one predicate at its smallest vertex, which
+// is a strict corner once straight vertices are removed.
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+
+#include "msum/arrangement.hpp"
+#include "msum/error.hpp"
+
+namespace msum {
+
+namespace {
+
+std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// Counter-clockwise test of a simple ring without straight vertices: the turn at its smallest vertex.
+bool counter_clockwise(const RatRing& ring) {
+  std::size_t m = 0;
+  for (std::size_t i = 1; i < ring.size(); ++i) {
+    if (compare_xy(ring[i], ring[m]) == Sign::Negative) m = i;
+  }
+  const std::size_t n = ring.size();
+  const Sign s = orientation(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]);
+  MSUM_CHECK(s != Sign::Zero);
+  return s == Sign::Positive;
+}
+
+}  // namespace
+
+std::vector<RatPolygonWithHoles> PlanarMap::region_polygons(const std::vector<char>& in) const {
+  MSUM_CHECK(in.size() == faces_.size());
+  std::vector<std::uint32_t> parent(faces_.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (std::uint32_t e = 0; e < edge_count(); ++e) {
+    const std::uint32_t f = halfedges_[2 * e].face, g = halfedges_[2 * e + 1].face;
+    if (in[f] && in[g]) parent[find(parent, f)] = find(parent, g);
+  }
+  std::vector<RatPolygonWithHoles> polygons;
+  std::unordered_map<std::uint32_t, std::size_t> polygon_of_part;
+  std::vector<std::pair<std::uint32_t, RatRing>> holes;
+  for (const std::vector<std::uint32_t>& cycle : boundary_halfedge_cycles(in)) {
+    RatRing ring;
+    ring.reserve(cycle.size());
+    for (std::uint32_t h : cycle) ring.push_back(vertices_[halfedges_[h].origin]);
+    // The map keeps vertices where a boundary goes straight on; a boundary ring is never straight
+    // everywhere and never folds back (its edges are distinct).
+    ring = without_straight_vertices(ring);
+    MSUM_CHECK(ring.size() >= 3);
+    const std::uint32_t part = find(parent, halfedges_[cycle.front()].face);
+    if (counter_clockwise(ring)) {
+      MSUM_CHECK(polygon_of_part.emplace(part, polygons.size()).second);
+      polygons.push_back(RatPolygonWithHoles{std::move(ring), {}});
+    } else {
+      holes.emplace_back(part, std::move(ring));
+    }
+  }
+  for (auto& [part, ring] : holes) {
+    const auto it = polygon_of_part.find(part);
+    MSUM_CHECK(it != polygon_of_part.end());
+    polygons[it->second].holes.push_back(std::move(ring));
+  }
+  canonicalize(polygons);
+  return polygons;
+}
+
+PointsAndSegments PlanarMap::points_and_segments(const std::vector<char>& edge_in, const std::vector<char>& vertex_in) const {
+  PointsAndSegments out;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> chosen;  // (u, v), u < v
+  std::vector<char> on_chosen_edge(vertices_.size(), 0);
+  for (std::uint32_t e = 0; e < edge_count(); ++e) {
+    if (!edge_in[e]) continue;
+    const std::uint32_t a = halfedges_[2 * e].origin, b = halfedges_[2 * e + 1].origin;
+    chosen.emplace_back(a, b);  // a < b: halfedge 2e runs from the smaller vertex
+    on_chosen_edge[a] = on_chosen_edge[b] = 1;
+  }
+  // Maximal segments: follow each chain of collinear chosen edges from its first edge.
+  std::unordered_multimap<std::uint32_t, std::uint32_t> from, to;
+  for (const auto& [a, b] : chosen) {
+    from.emplace(a, b);
+    to.emplace(b, a);
+  }
+  auto continues = [&](std::uint32_t a, std::uint32_t b, const std::unordered_multimap<std::uint32_t, std::uint32_t>& m,
+                       std::uint32_t at) -> std::int64_t {
+    auto [lo, hi] = m.equal_range(at);
+    for (auto it = lo; it != hi; ++it) {
+      if (orientation(vertices_[a], vertices_[b], vertices_[it->second]) == Sign::Zero) return it->second;
+    }
+    return -1;
+  };
+  for (const auto& [a, b] : chosen) {
+    if (continues(a, b, to, a) >= 0) continue;  // not the first edge of its chain
+    std::uint32_t end = b;
+    for (std::int64_t next; (next = continues(a, end, from, end)) >= 0;) end = static_cast<std::uint32_t>(next);
+    out.segments.emplace_back(vertices_[a], vertices_[end]);
+  }
+  for (std::uint32_t v = 0; v < vertices_.size(); ++v) {
+    if (vertex_in[v] && !on_chosen_edge[v]) out.points.push_back(vertices_[v]);
+  }
+  // Points come in vertex order, which is lexicographic; segments are sorted by their ends.
+  std::sort(out.segments.begin(), out.segments.end(), [](const auto& s, const auto& t) {
+    const Sign first = compare_xy(s.first, t.first);
+    return first != Sign::Zero ? first == Sign::Negative : compare_xy(s.second, t.second) == Sign::Negative;
+  });
+  return out;
+}
+
+}  // namespace msum

@@ -59,7 +59,7 @@ TEST(Boolean, OverlappingSquares) {
   EXPECT_EQ(area(boolean_operation(a, b, BooleanOp::Difference).polygons), 3);
   const BooleanResult x = boolean_operation(a, b, BooleanOp::SymmetricDifference);
   EXPECT_EQ(area(x.polygons), 6);
-  EXPECT_EQ(x.polygons.size(), 2u);  // two L shapes touching at (1,2)? no: at corners (1,1)-(2,2) only
+  EXPECT_EQ(x.polygons.size(), 2u);  // two L shapes touching at (1, 2) and (2, 1)
   EXPECT_TRUE(x.degenerate.empty());
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "boolean_inputs.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
@@ -20,6 +21,7 @@ struct BenchArgs {
   MethodOptions method;
   InputOptions input;
   int repeat = 5;
+  std::string op;  ///< a Boolean operation to time instead of the sum
 };
 
 double median(std::vector<double> v) {
@@ -69,7 +71,54 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   return j;
 }
 
+// `--op NAME`: the same JSON line for a Boolean operation (sum-only fields left out).
+int run_boolean_bench(const BenchArgs& args) {
+  const std::optional<BooleanOp> op = parse_boolean_op(args.op);
+  if (!op) return report(kExitUsage, "unknown --op '" + args.op + "' (union, intersection, difference, xor)");
+  auto inputs = load_inputs({args.a, args.b}, args.input);
+  if (!inputs) return report(inputs.error());
+  const Inputs& in = inputs.value();
+  const BooleanOperands operands = boolean_operands(in);
+  std::vector<double> ms;
+  std::optional<BooleanResult> last;
+  for (int i = 0; i < args.repeat; ++i) {
+    Stopwatch clock;
+    BooleanResult r = boolean_operation(operands.a, operands.b, *op);
+    ms.push_back(clock.milliseconds());
+    last = std::move(r);
+  }
+  const RatPolygonSet result = unscale(last->polygons, in.grid.scale_exponent);
+  const BooleanStats& s = last->stats;
+  nlohmann::ordered_json j;
+  j["inputs"] = {args.a, args.b};
+  j["method"] = "boolean";
+  j["op"] = std::string(to_string(*op));
+  j["repeat"] = ms.size();
+  j["ms_median"] = median(ms);
+  j["ms_min"] = *std::min_element(ms.begin(), ms.end());
+  j["ms_max"] = *std::max_element(ms.begin(), ms.end());
+  j["ms_read"] = in.ms_read;
+  j["scale"] = in.grid.scale_exponent;
+  j["input_vertices_p"] = in.sets[0].vertex_count();
+  j["input_vertices_q"] = in.sets[1].vertex_count();
+  j["pieces_p"] = 0;
+  j["pieces_q"] = 0;
+  j["input_segments"] = s.input_segments;
+  j["arrangement_vertices"] = s.arrangement_vertices;
+  j["arrangement_edges"] = s.arrangement_edges;
+  j["arrangement_faces"] = s.arrangement_faces;
+  j["output_polygons"] = result.size();
+  j["output_vertices"] = s.output_vertices;
+  j["holes"] = s.holes;
+  j["degenerate_segments"] = last->degenerate.segments.size();
+  j["degenerate_points"] = last->degenerate.points.size();
+  j["area"] = to_exact_string(area(result));
+  std::cout << j.dump() << '\n';
+  return kExitOk;
+}
+
 int run_bench(const BenchArgs& args) {
+  if (!args.op.empty()) return run_boolean_bench(args);
   auto options = to_sum_options(args.method);
   if (!options) return report(options.error());
   auto inputs = load_inputs({args.a, args.b}, args.input);
@@ -106,6 +155,8 @@ Command add_bench_command(CLI::App& app) {
       ->type_name("K")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  cmd->add_option("--op", args->op, "Time the Boolean operation NAME (union, intersection, difference, xor) instead of the sum")
+      ->type_name("NAME");
   add_input_options(*cmd, args->input);
   return {cmd, [args] { return run_bench(*args); }};
 }

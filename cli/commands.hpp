@@ -15,5 +15,6 @@ struct Command {
 Command add_sum_command(CLI::App& app);
 Command add_decompose_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_boolean_command(CLI::App& app);
 
 }  // namespace msum::cli

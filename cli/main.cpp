@@ -17,7 +17,8 @@ int run(int argc, char** argv) {
   app.footer(
       "Run `msum COMMAND --help` for the options of a command.\n"
       "Exit status: 0 ok, 2 usage error, 3 invalid input, 4 input outside the exact range, 70 internal error.");
-  const Command commands[] = {add_sum_command(app), add_decompose_command(app), add_bench_command(app)};
+  const Command commands[] = {add_sum_command(app), add_decompose_command(app), add_bench_command(app),
+                              add_boolean_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: Apache-2.0
+// `msum boolean A B --op NAME`: union, intersection, difference or xor of two polygon files.
+#include <iostream>
+#include <memory>
+
+#include "boolean_inputs.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "inputs.hpp"
+#include "output.hpp"
+#include "stopwatch.hpp"
+
+namespace msum::cli {
+
+namespace {
+
+struct BooleanArgs {
+  std::string a, b, op = "union";
+  InputOptions input;
+  std::string format, output;
+  bool summary = false;
+  CLI::Option* summary_option = nullptr;
+};
+
+std::string render(Format format, const RatPolygonSet& polygons, const PointsAndSegments& degenerate,
+                   const Inputs& in) {
+  switch (format) {
+    case Format::Dat: return write_dat(polygons);
+    case Format::Wkt: return write_wkt(polygons);
+    case Format::GeoJson: return write_geojson(polygons);
+    case Format::Json: return write_json(polygons, nullptr, &degenerate);
+    case Format::Svg: {
+      SvgScene scene;
+      scene.p = to_input_units(in.sets[0], in.grid.scale_exponent);
+      scene.q = to_input_units(in.sets[1], in.grid.scale_exponent);
+      scene.sum = polygons;
+      return write_svg(scene);
+    }
+  }
+  return {};
+}
+
+int run_boolean(const BooleanArgs& args) {
+  const std::optional<BooleanOp> op = parse_boolean_op(args.op);
+  if (!op) return report(kExitUsage, "unknown --op '" + args.op + "' (union, intersection, difference, xor)");
+  auto format = choose_format(args.format, args.output, Format::Dat);
+  if (!format) return report(format.error());
+  auto inputs = load_inputs({args.a, args.b}, args.input);
+  if (!inputs) return report(inputs.error());
+  const Inputs& in = inputs.value();
+  if (args.input.snap) report_snapping(in);
+
+  const BooleanOperands operands = boolean_operands(in);
+  Stopwatch clock;
+  const BooleanResult r = boolean_operation(operands.a, operands.b, *op);
+  const double ms = clock.milliseconds();
+  const RatPolygonSet polygons = unscale(r.polygons, in.grid.scale_exponent);
+  const PointsAndSegments degenerate = unscale(r.degenerate, in.grid.scale_exponent);
+  if (int rc = write_output(args.output, render(format.value(), polygons, degenerate, in)); rc != kExitOk) return rc;
+
+  const bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();
+  if (summary) {
+    std::cerr << "msum boolean " << args.a << " " << args.b << " --op " << to_string(*op) << '\n'
+              << "  result: " << polygons.size() << (polygons.size() == 1 ? " polygon, " : " polygons, ")
+              << r.stats.output_vertices << " vertices, " << r.stats.holes << (r.stats.holes == 1 ? " hole" : " holes")
+              << "; degenerate parts: " << degenerate.segments.size() << " segments, " << degenerate.points.size()
+              << " points\n"
+              << "  arrangement: " << r.stats.arrangement_vertices << " vertices, " << r.stats.arrangement_edges
+              << " edges, " << r.stats.arrangement_faces << " faces; " << ms << " ms\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_boolean_command(CLI::App& app) {
+  auto args = std::make_shared<BooleanArgs>();
+  CLI::App* cmd = app.add_subcommand("boolean", "Union, intersection, difference or xor of two polygon files");
+  cmd->footer(
+      "Same inputs, formats and exit codes as `msum sum`. The result is the closure of the interior of\n"
+      "op(A, B); where A and B meet in segments or points only (two squares sharing an edge), `--format\n"
+      "json` lists those parts under \"tight\".\n"
+      "Example: msum boolean a.geojson b.geojson --op intersection --format json");
+  cmd->add_option("A", args->a, "First polygon file")->required()->type_name("FILE");
+  cmd->add_option("B", args->b, "Second polygon file")->required()->type_name("FILE");
+  cmd->add_option("--op", args->op, "union, intersection, difference (A minus B) or xor")->capture_default_str();
+  cmd->add_option("--format", args->format,
+                  "Output format: dat, wkt, geojson, json, svg [default: from the -o extension, else dat]")
+      ->check(CLI::IsMember({"dat", "wkt", "geojson", "json", "svg"}));
+  cmd->add_option("-o,--output", args->output, "Write the result to FILE instead of stdout")->type_name("FILE");
+  args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
+                                       "Print a human summary on stderr [default: only with -o]");
+  add_input_options(*cmd, args->input);
+  return {cmd, [args] { return run_boolean(*args); }};
+}
+
+}  // namespace msum::cli

@@ -24,6 +24,17 @@ struct WeightedSegment {
   std::uint32_t label = 0;
 };
 
+/// A weighted segment that lies on the line through line_points[line0] and line_points[line1]
+/// (a piece of a longer input edge whose ends may be constructed points): side tests and
+/// crossings use the line's points, which keeps input-sized numbers on the fixed-width path.
+struct SupportedSegment {
+  RatPoint source;
+  RatPoint target;
+  std::uint32_t line0 = 0, line1 = 0;
+  int weight = 1;
+  std::uint32_t label = 0;
+};
+
 /// Where a point lies in a planar map.
 struct MapLocation {
   enum class Kind { Vertex, Edge, Face } kind = Kind::Face;
@@ -56,8 +67,10 @@ class PlanarMap {
   /// Closed rings of label 0, each edge with weight +1 in its direction (a counter-clockwise ring
   /// adds 1 inside, a clockwise ring subtracts 1). `keep_cancelled` as !Options::drop_cancelled.
   explicit PlanarMap(const std::vector<const std::vector<RatPoint>*>& rings, bool keep_cancelled = false);
+  /// Segments on supporting lines given by points of `line_points` (see SupportedSegment).
+  PlanarMap(const std::vector<SupportedSegment>& segments, const std::vector<RatPoint>& line_points, Options options);
   /// Segments given by index into a point pool, with supports: the internal constructor that the
-  /// other two and overlay() use.
+  /// other three and overlay() use.
   explicit PlanarMap(detail::SplitResult&& split, Options options);
 
   static constexpr std::uint32_t kNone = UINT32_MAX;

@@ -61,6 +61,22 @@ PlanarMap::PlanarMap(const std::vector<const std::vector<RatPoint>*>& rings, boo
   build(detail::split_segments(std::move(pool), indexed, 1, !keep_cancelled));
 }
 
+PlanarMap::PlanarMap(const std::vector<SupportedSegment>& segments, const std::vector<RatPoint>& line_points,
+                     Options options) {
+  std::vector<RatPoint> pool;
+  std::vector<detail::IndexedSegment> indexed;
+  pool.reserve(2 * segments.size());
+  indexed.reserve(segments.size());
+  for (const SupportedSegment& s : segments) {
+    const auto k = static_cast<std::uint32_t>(pool.size());
+    pool.push_back(s.source);
+    pool.push_back(s.target);
+    indexed.push_back({k, k + 1, s.weight, s.label, s.line0, s.line1});
+  }
+  labels_ = options.labels;
+  build(detail::split_segments(std::move(pool), indexed, options.labels, options.drop_cancelled, &line_points));
+}
+
 PlanarMap::PlanarMap(detail::SplitResult&& split, Options options) {
   MSUM_CHECK(split.labels == options.labels);
   labels_ = options.labels;

@@ -39,7 +39,9 @@ double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 }  // namespace
 
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input,
-                           std::uint32_t labels, bool drop_cancelled) {
+                           std::uint32_t labels, bool drop_cancelled, const std::vector<RatPoint>* lines) {
+  // A segment's line points: in `lines` when given (they are no vertices), else in the pool.
+  auto line_point = [&](std::uint32_t i) -> const RatPoint& { return lines ? (*lines)[i] : pool[i]; };
   SplitResult out;
   out.labels = labels;
   std::vector<Seg> segs;
@@ -59,10 +61,11 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     g.label = s.label;
     g.input = k;
     if (s.line0 == kSameLine) {
+      MSUM_CHECK(!lines);
       g.l0 = g.a;
       g.l1 = g.b;
     } else {
-      const bool line_forward = compare_xy(pool[s.line0], pool[s.line1]) == Sign::Negative;
+      const bool line_forward = compare_xy(line_point(s.line0), line_point(s.line1)) == Sign::Negative;
       g.l0 = line_forward ? s.line0 : s.line1;
       g.l1 = line_forward ? s.line1 : s.line0;
     }
@@ -92,7 +95,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
         const std::uint32_t q = shared == sj.a ? sj.b : sj.a;
         if (p == q) continue;  // the same segment twice: merged later
         const RatPoint &ps = pool[shared], &pp = pool[p], &pq = pool[q];
-        if (orientation(pool[si.l0], pool[si.l1], pq) != Sign::Zero || dot_sign(ps, pp, pq) != Sign::Positive) continue;
+        if (orientation(line_point(si.l0), line_point(si.l1), pq) != Sign::Zero || dot_sign(ps, pp, pq) != Sign::Positive) continue;
         // Both run from the shared end in one direction: the lexicographic order along it.
         const bool increasing = shared == si.a;  // from the smaller end towards larger points
         const bool p_nearer = (compare_xy(pp, pq) == Sign::Negative) == increasing;
@@ -104,7 +107,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
         continue;
       }
       const RatPoint &a = pool[si.a], &b = pool[si.b], &c = pool[sj.a], &d = pool[sj.b];
-      const RatPoint &la0 = pool[si.l0], &la1 = pool[si.l1], &lc0 = pool[sj.l0], &lc1 = pool[sj.l1];
+      const RatPoint &la0 = line_point(si.l0), &la1 = line_point(si.l1), &lc0 = line_point(sj.l0), &lc1 = line_point(sj.l1);
       const Sign o1 = orientation(la0, la1, c), o2 = orientation(la0, la1, d);
       if (o1 != Sign::Zero && o1 == o2) continue;
       const Sign o3 = orientation(lc0, lc1, a), o4 = orientation(lc0, lc1, b);

@@ -7,18 +7,20 @@
 // sums P_i + Q_j with j varying fastest, so neighbours in the list overlap (a Hilbert order of
 // the pieces was tried and was slower on fork and star).
 // Incremental: add pieces one at a time to the running union, in a seeded random order (the
-// paper's incremental union algorithm). Both merge with the same exact arrangement as the
-// arrangement algorithm, on the boundary rings only.
+// paper's incremental union algorithm). Both merge boundaries in the planar map
+// (union_boundary.cpp), keeping each edge on its convex-sum line.
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "msum/sum.hpp"
-#include "sum/union_rings.hpp"
+#include "sum/union_boundary.hpp"
 
 namespace msum {
 
 namespace {
+
+using detail::Boundary;
 
 // The largest arrangement built (by vertices) and how many were built.
 struct MergeStats {
@@ -30,18 +32,16 @@ struct MergeStats {
   }
 };
 
-std::vector<RatRing> merge(std::vector<RatRing> a, std::vector<RatRing> b, MergeStats& ms) {
-  if (detail::box_of(a).disjoint(detail::box_of(b))) {
-    // Disjoint boxes: the union is both ring sets as they are.
-    for (RatRing& r : b) a.push_back(std::move(r));
+Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats& ms) {
+  if (a.box.disjoint(b.box)) {
+    // Disjoint boxes: the union's boundary is both boundaries as they are.
+    a.edges.insert(a.edges.end(), b.edges.begin(), b.edges.end());
+    a.box = {std::min(a.box.xlo, b.box.xlo), std::max(a.box.xhi, b.box.xhi), std::min(a.box.ylo, b.box.ylo),
+             std::max(a.box.yhi, b.box.yhi)};
     return a;
   }
-  std::vector<const RatRing*> all;
-  all.reserve(a.size() + b.size());
-  for (const RatRing& r : a) all.push_back(&r);
-  for (const RatRing& r : b) all.push_back(&r);
   detail::ArrangementSize size;
-  std::vector<RatRing> out = detail::union_rings(all, &size);
+  Boundary out = detail::merge_boundaries({&a, &b}, lines, &size);
   ms.note(size);
   return out;
 }
@@ -49,18 +49,21 @@ std::vector<RatRing> merge(std::vector<RatRing> a, std::vector<RatRing> b, Merge
 // Below this many pieces, one arrangement of all of them is cheaper than more merges.
 constexpr std::size_t kLeafPieces = 4;
 
-std::vector<RatRing> unite(const std::vector<ConvexPiece>& pieces, std::size_t lo, std::size_t hi, MergeStats& ms) {
-  if (hi - lo == 1) return {pieces[lo]};  // a convex sum is already its own boundary
+Boundary unite(const std::vector<ConvexPiece>& pieces, const detail::SumLines& lines, std::size_t lo, std::size_t hi,
+               MergeStats& ms) {
+  if (hi - lo == 1) return detail::piece_boundary(lines, pieces, lo);  // a convex sum is its own boundary
   if (hi - lo <= kLeafPieces) {
-    std::vector<const RatRing*> group;
-    for (std::size_t i = lo; i < hi; ++i) group.push_back(&pieces[i]);
+    std::vector<Boundary> group;
+    for (std::size_t i = lo; i < hi; ++i) group.push_back(detail::piece_boundary(lines, pieces, i));
+    std::vector<const Boundary*> parts;
+    for (const Boundary& b : group) parts.push_back(&b);
     detail::ArrangementSize size;
-    std::vector<RatRing> out = detail::union_rings(group, &size);
+    Boundary out = detail::merge_boundaries(parts, lines, &size);
     ms.note(size);
     return out;
   }
   const std::size_t mid = lo + (hi - lo) / 2;
-  return merge(unite(pieces, lo, mid, ms), unite(pieces, mid, hi, ms), ms);
+  return merge(unite(pieces, lines, lo, mid, ms), unite(pieces, lines, mid, hi, ms), lines, ms);
 }
 
 void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const MergeStats& ms) {
@@ -78,10 +81,11 @@ void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const M
 
 std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPiece>& pieces, SumStats* stats) {
   if (pieces.empty()) return {};
+  const detail::SumLines lines(pieces);
   MergeStats ms;
-  std::vector<RatRing> rings = unite(pieces, 0, pieces.size(), ms);
+  const Boundary boundary = unite(pieces, lines, 0, pieces.size(), ms);
   fill_stats(stats, pieces, ms);
-  return detail::assemble_polygons(std::move(rings));
+  return detail::boundary_polygons(boundary, lines);
 }
 
 std::vector<RatPolygonWithHoles> union_incremental(const std::vector<ConvexPiece>& pieces, SumStats* stats,
@@ -91,11 +95,14 @@ std::vector<RatPolygonWithHoles> union_incremental(const std::vector<ConvexPiece
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::mt19937_64 rng(seed);
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
+  const detail::SumLines lines(pieces);
   MergeStats ms;
-  std::vector<RatRing> current = detail::union_rings({&pieces[order[0]]});
-  for (std::size_t k = 1; k < order.size(); ++k) current = merge(std::move(current), {pieces[order[k]]}, ms);
+  Boundary current = detail::piece_boundary(lines, pieces, order[0]);
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    current = merge(std::move(current), detail::piece_boundary(lines, pieces, order[k]), lines, ms);
+  }
   fill_stats(stats, pieces, ms);
-  return detail::assemble_polygons(std::move(current));
+  return detail::boundary_polygons(current, lines);
 }
 
 }  // namespace msum

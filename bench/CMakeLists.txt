@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# Benchmarks: msum_bench and msum_decompose_bench (Google Benchmark) and, with MSUM_CGAL_ORACLE,
+# Benchmarks: msum_bench, msum_decompose_bench and msum_sweep_bench (Google Benchmark) and, with MSUM_CGAL_ORACLE,
 # msum_compare_cgal.
 find_package(benchmark REQUIRED)
 include(${PROJECT_SOURCE_DIR}/tests/support/CMakeLists.txt)
@@ -10,6 +10,11 @@ target_compile_definitions(msum_bench PRIVATE MSUM_TEST_DATA="${PROJECT_SOURCE_D
 
 add_executable(msum_decompose_bench ${CMAKE_CURRENT_SOURCE_DIR}/decompose_bench.cpp)
 target_link_libraries(msum_decompose_bench PRIVATE msum msum_testsupport benchmark::benchmark)
+
+# Times the private sweep (src/arrangement/sweep_pairs.hpp) against a bounding-box scan.
+add_executable(msum_sweep_bench ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bench.cpp)
+target_include_directories(msum_sweep_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(msum_sweep_bench PRIVATE msum benchmark::benchmark)
 
 if(MSUM_CGAL_ORACLE)
   include(${PROJECT_SOURCE_DIR}/tests/oracle/bridge.cmake)

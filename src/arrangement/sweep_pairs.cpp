@@ -29,16 +29,21 @@
 // order of the previous events and is never made (MSUM_CHECK). Between two consecutive events
 // no two status segments cross (every crossing is an event, Lemma 2.2), so the order built at
 // p stays valid until the next event p'; and there the segments through p' form one
-// contiguous run, found by equal_range with orientation(lo, hi, p') as the key comparison (a
-// vertical segment in the status always contains p': it has no point to the right of x = p.x).
+// contiguous run. At an end event it is found by lower_bound with orientation(lo, hi, p') as
+// the key comparison (a vertical segment in the status always contains p': it has no point to
+// the right of x = p.x), then a walk upwards. A crossing event remembers the two segments whose
+// crossing it is, and the walk starts from one of them (their status nodes are kept): no
+// predicate on the constructed point is zero, and so needs the exact fallback, unless a third
+// segment passes through the crossing.
 //
 // HandleEventPoint(p): U = segments starting at p (from the sorted list of lo ends), C u L =
 // the run of status segments through p (L: those with hi = p). Report pairs, erase the run,
 // insert U u C in the order just after p, and test the new neighbours (the two around the
 // gap when U u C is empty, else the lowest and highest new segment with the segments below
 // and above): a proper crossing q > p becomes an event (constructed exactly with
-// line_intersection, deduplicated by value in a std::set). Ends and touchings need no new
-// event, since every end is an event already.
+// line_intersection, deduplicated by value in a std::map). Ends and touchings need no new
+// event, since every end is an event already. The ends come from two sorted lists (by lo,
+// by hi), the crossings from the map; the next event is the least of the three heads.
 //
 // Reporting: all segments of S = U u C u L contain p. Two of them on different lines through
 // p share only p, so they are reported here and nowhere else. Two on one line (a collinear
@@ -55,14 +60,15 @@
 // crossing point is shared by a pair reported there). Each segment in S(p) costs O(log n) in
 // the status and the queue; sum over events of |S(p)| is O(n + k) (every segment of S(p)
 // other than one pairs with another segment of S(p) in a pair that is charged at most four
-// times: at the lo and hi end of each member, or at their one crossing). Total
-// O((n + k) log n) time, O(n + k) space; every predicate exact (kernel.hpp), no doubles.
+// times: at the lo and hi end of each member, or at their one crossing). The pairs are sorted
+// by two counting-sort passes, O(n + k). Total O((n + k) log n) time, O(n + k) space; every
+// predicate exact (kernel.hpp), no doubles.
 #include "arrangement/sweep_pairs.hpp"
 
 #include <algorithm>
 #include <iterator>
 #include <limits>
-#include <numeric>
+#include <map>
 #include <set>
 
 #include "msum/error.hpp"
@@ -84,6 +90,21 @@ struct Member {
   std::uint32_t seg;
   bool starts;
 };
+
+/// Sorts pairs of indices below n: two stable counting-sort passes (second, then first index),
+/// O(k + n) for k pairs.
+void sort_pairs(std::vector<Pair>& pairs, std::uint32_t n) {
+  std::vector<Pair> buffer(pairs.size());
+  std::vector<std::size_t> start(std::size_t{n} + 1);
+  auto pass = [&](std::vector<Pair>& from, std::vector<Pair>& to, auto key) {
+    std::fill(start.begin(), start.end(), 0);
+    for (const Pair& q : from) ++start[key(q) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    for (const Pair& q : from) to[start[key(q)]++] = q;
+  };
+  pass(pairs, buffer, [](const Pair& q) { return q.second; });
+  pass(buffer, pairs, [](const Pair& q) { return q.first; });
+}
 
 class Sweep {
  public:
@@ -128,9 +149,16 @@ class Sweep {
       return orientation(sweep->lo(s), sweep->hi(s), *q.p) == Sign::Negative;
     }
   };
+  using Status = std::set<std::uint32_t, StatusLess>;
+  /// A crossing event and the two segments whose proper crossing it is (both pass through it).
+  using Crossings = std::map<RatPoint, Pair, RatPointLess>;
 
-  void handle_event(const RatPoint& p);
-  void report(const std::vector<std::uint32_t>& points_here);
+  void handle_event(const RatPoint& p, const Pair* crossing);
+  bool through(std::uint32_t s, const RatPoint& p, const Pair* crossing) const {
+    if (crossing != nullptr && (s == crossing->first || s == crossing->second)) return true;
+    return orientation(lo(s), hi(s), p) == Sign::Zero;
+  }
+  void report();
   void test_crossing(std::uint32_t s, std::uint32_t t);
   void emit(std::uint32_t s, std::uint32_t t) { out_.emplace_back(std::min(s, t), std::max(s, t)); }
 
@@ -140,12 +168,15 @@ class Sweep {
   std::vector<std::uint32_t> starts_;  ///< all segments, by lo end
   std::vector<std::uint32_t> ends_;    ///< segments of positive length, by hi end
   std::size_t next_start_ = 0, next_end_ = 0;
-  std::set<RatPoint, RatPointLess> crossings_;  ///< discovered crossing events not yet handled
-  std::set<std::uint32_t, StatusLess> status_;
-  std::vector<std::uint32_t> stamp_;  ///< the last event whose point the segment passes through
+  Crossings crossings_;  ///< discovered crossing events not yet handled
+  Status status_;
+  std::vector<Status::iterator> where_;  ///< each status segment's node
+  std::vector<Status::node_type> spare_;  ///< nodes of erased segments, for reuse
+  std::vector<std::uint32_t> stamp_;      ///< the last event whose point the segment passes through
   std::uint32_t event_ = 0;
   const RatPoint* point_ = nullptr;  ///< the current event point
-  std::vector<Member> members_;      ///< S(p), sorted by direction_less
+  std::vector<Member> members_;      ///< S(p) minus zero-length segments, sorted by direction_less
+  std::vector<std::uint32_t> points_here_, starting_, others_;  // scratch of handle_event, report
   std::vector<Pair> out_;
 };
 
@@ -157,6 +188,7 @@ Sweep::Sweep(const std::vector<RatPoint>& points, const std::vector<SweepSegment
   hi_.resize(n);
   degenerate_.resize(n);
   stamp_.assign(n, 0);
+  where_.resize(n);
   for (std::uint32_t s = 0; s < n; ++s) {
     const SweepSegment& g = segments[s];
     MSUM_CHECK(g.a < points.size() && g.b < points.size());
@@ -167,65 +199,92 @@ Sweep::Sweep(const std::vector<RatPoint>& points, const std::vector<SweepSegment
     starts_.push_back(s);
     if (!degenerate_[s]) ends_.push_back(s);
   }
-  std::stable_sort(starts_.begin(), starts_.end(),
-                   [&](std::uint32_t s, std::uint32_t t) { return compare_xy(lo(s), lo(t)) == Sign::Negative; });
-  std::stable_sort(ends_.begin(), ends_.end(),
-                   [&](std::uint32_t s, std::uint32_t t) { return compare_xy(hi(s), hi(t)) == Sign::Negative; });
+  std::sort(starts_.begin(), starts_.end(), [&](std::uint32_t s, std::uint32_t t) {
+    const Sign c = compare_xy(lo(s), lo(t));
+    return c != Sign::Zero ? c == Sign::Negative : s < t;
+  });
+  std::sort(ends_.begin(), ends_.end(), [&](std::uint32_t s, std::uint32_t t) {
+    const Sign c = compare_xy(hi(s), hi(t));
+    return c != Sign::Zero ? c == Sign::Negative : s < t;
+  });
 }
 
 std::vector<Pair> Sweep::run() {
   for (;;) {
     // The next event: the smallest of the heads of the three event streams.
     const RatPoint* next = nullptr;
-    auto consider = [&next](const RatPoint& q) {
-      if (next == nullptr || compare_xy(q, *next) == Sign::Negative) next = &q;
-    };
-    if (next_start_ < starts_.size()) consider(lo(starts_[next_start_]));
-    if (next_end_ < ends_.size()) consider(hi(ends_[next_end_]));
-    if (!crossings_.empty()) consider(*crossings_.begin());
-    if (next == nullptr) break;
-    const RatPoint p = *next;  // a copy: the crossing it may point to is erased below
-    handle_event(p);
+    if (next_start_ < starts_.size()) next = &lo(starts_[next_start_]);
+    if (next_end_ < ends_.size() && (next == nullptr || compare_xy(hi(ends_[next_end_]), *next) == Sign::Negative)) {
+      next = &hi(ends_[next_end_]);
+    }
+    if (!crossings_.empty() && (next == nullptr || compare_xy(crossings_.begin()->first, *next) != Sign::Positive)) {
+      Crossings::node_type node = crossings_.extract(crossings_.begin());  // alive during the event
+      handle_event(node.key(), &node.mapped());
+    } else if (next != nullptr) {
+      handle_event(*next, nullptr);
+    } else {
+      break;
+    }
   }
   MSUM_CHECK(status_.empty());
-  std::sort(out_.begin(), out_.end());
+  sort_pairs(out_, static_cast<std::uint32_t>(lo_.size()));
   MSUM_CHECK(std::adjacent_find(out_.begin(), out_.end()) == out_.end());
   return std::move(out_);
 }
 
-void Sweep::handle_event(const RatPoint& p) {
+void Sweep::handle_event(const RatPoint& p, const Pair* crossing) {
   ++event_;
   point_ = &p;
   members_.clear();
-  std::vector<std::uint32_t> points_here;  // zero-length segments at p
+  points_here_.clear();
   for (; next_start_ < starts_.size() && compare_xy(lo(starts_[next_start_]), p) == Sign::Zero; ++next_start_) {
     const std::uint32_t s = starts_[next_start_];
     if (degenerate_[s]) {
-      points_here.push_back(s);
+      points_here_.push_back(s);
     } else {
       members_.push_back({s, true});
     }
   }
   while (next_end_ < ends_.size() && compare_xy(hi(ends_[next_end_]), p) == Sign::Zero) ++next_end_;
-  if (!crossings_.empty() && compare_xy(*crossings_.begin(), p) == Sign::Zero) crossings_.erase(crossings_.begin());
 
-  // C u L: the status segments through p, one run in the order just before p.
-  auto [first, last] = status_.equal_range(AtPoint{&p});
+  // C u L: the status segments through p, one run in the order just before p. A crossing
+  // event starts from a segment known to pass through p (no predicate on the constructed
+  // point); an end event from a binary search.
+  Status::iterator first, last;
+  if (crossing != nullptr) {
+    first = where_[crossing->first];
+    while (first != status_.begin() && through(*std::prev(first), p, crossing)) --first;
+    last = std::next(where_[crossing->first]);
+  } else {
+    first = last = status_.lower_bound(AtPoint{&p});
+  }
+  while (last != status_.end() && through(*last, p, crossing)) ++last;
   const std::uint32_t below_seg = first == status_.begin() ? kNone : *std::prev(first);
   const std::uint32_t above_seg = last == status_.end() ? kNone : *last;
-  for (auto it = first; it != last; ++it) members_.push_back({*it, false});
-  const auto hint = status_.erase(first, last);
+  while (first != last) {
+    members_.push_back({*first, false});
+    spare_.push_back(status_.extract(first++));
+  }
   for (const Member& m : members_) stamp_[m.seg] = event_;
+  MSUM_CHECK(crossing == nullptr || stamp_[crossing->second] == event_);
   std::sort(members_.begin(), members_.end(),
             [this](const Member& s, const Member& t) { return direction_less(s.seg, t.seg); });
 
-  report(points_here);
+  report();
 
-  // U u C back into the status in the order just after p (members_ is that order already).
+  // U u C back into the status in the order just after p (members_ is that order already),
+  // each immediately before `last`.
   std::uint32_t lowest = kNone, highest = kNone;
   for (const Member& m : members_) {
     if (!m.starts && compare_xy(hi(m.seg), p) == Sign::Zero) continue;  // in L: ends at p
-    status_.insert(hint, m.seg);
+    if (spare_.empty()) {
+      where_[m.seg] = status_.insert(last, m.seg);
+    } else {
+      Status::node_type node = std::move(spare_.back());
+      spare_.pop_back();
+      node.value() = m.seg;
+      where_[m.seg] = status_.insert(last, std::move(node));
+    }
     if (lowest == kNone) lowest = m.seg;
     highest = m.seg;
   }
@@ -237,13 +296,12 @@ void Sweep::handle_event(const RatPoint& p) {
   }
 }
 
-void Sweep::report(const std::vector<std::uint32_t>& points_here) {
-  for (std::size_t i = 0; i < points_here.size(); ++i) {
-    for (std::size_t j = i + 1; j < points_here.size(); ++j) emit(points_here[i], points_here[j]);
-    for (const Member& m : members_) emit(points_here[i], m.seg);
+void Sweep::report() {
+  for (std::size_t i = 0; i < points_here_.size(); ++i) {
+    for (std::size_t j = i + 1; j < points_here_.size(); ++j) emit(points_here_[i], points_here_[j]);
+    for (const Member& m : members_) emit(points_here_[i], m.seg);
   }
   // Groups: runs of members_ on one line through p.
-  std::vector<std::uint32_t> starting, others;
   for (std::size_t g = 0; g < members_.size();) {
     std::size_t e = g + 1;
     while (e < members_.size() &&
@@ -255,12 +313,12 @@ void Sweep::report(const std::vector<std::uint32_t>& points_here) {
       for (std::size_t j = e; j < members_.size(); ++j) emit(members_[i].seg, members_[j].seg);
     }
     // One line: the pairs with a member that starts here (the left end of their overlap).
-    starting.clear();
-    others.clear();
-    for (std::size_t i = g; i < e; ++i) (members_[i].starts ? starting : others).push_back(members_[i].seg);
-    for (std::size_t i = 0; i < starting.size(); ++i) {
-      for (std::size_t j = i + 1; j < starting.size(); ++j) emit(starting[i], starting[j]);
-      for (std::uint32_t o : others) emit(starting[i], o);
+    starting_.clear();
+    others_.clear();
+    for (std::size_t i = g; i < e; ++i) (members_[i].starts ? starting_ : others_).push_back(members_[i].seg);
+    for (std::size_t i = 0; i < starting_.size(); ++i) {
+      for (std::size_t j = i + 1; j < starting_.size(); ++j) emit(starting_[i], starting_[j]);
+      for (std::uint32_t o : others_) emit(starting_[i], o);
     }
     g = e;
   }
@@ -273,7 +331,7 @@ void Sweep::test_crossing(std::uint32_t s, std::uint32_t t) {
   const Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
   if (o3 == Sign::Zero || o4 == Sign::Zero || o3 == o4) return;
   RatPoint q = line_intersection(a, b, c, d);
-  if (compare_xy(q, *point_) == Sign::Positive) crossings_.insert(std::move(q));
+  if (compare_xy(q, *point_) == Sign::Positive) crossings_.try_emplace(std::move(q), s, t);
 }
 
 }  // namespace

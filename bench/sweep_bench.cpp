@@ -4,15 +4,16 @@
 // Methods: "sweep" is detail::intersecting_pairs (Bentley–Ottmann, O((n + k) log n)); "boxscan"
 // is the baseline written here: sort the segments by the left end of their (widened double)
 // bounding box, test every later segment whose box starts before this box ends and overlaps it
-// in y with segments_intersect, then sort the pairs (the sweep's output is sorted too). It costs
-// O(n log n + B) for B pairs of x-overlapping boxes: O(n^2) on long segments.
+// in y with segments_intersect, then sort the pairs by counting sort (the sweep's output is
+// sorted the same way). It costs O(n log n + B) for B pairs of x-overlapping boxes: O(n^2) on
+// long segments.
 // Families (integer coordinates, k = reported pairs):
 //   parallel  n long nearly parallel segments (0, 1000 i)-(10^6, 1000 i + 999): k = 0, B = n^2 / 2;
 //   fan       n spikes from one centre, evenly spread directions: k = n^2 / 2;
 //   short     n random segments of length about 2 * 10^6 / sqrt(n) in [0, 10^6]^2: k about n;
 //   grid      n / 2 horizontal and n / 2 vertical long segments: k = n^2 / 4.
-// Sizes 1000, 4000, 16000; the runs that would take far more than 10 s (the box scan on the
-// 16000 grid, both methods on the 16000 fan: 1.3e8 pairs, 1 GB of output) are not registered.
+// Sizes 1000, 4000, 16000, every run registered (the longest, the sweep on the 16000 grid, takes
+// about 20 s; the 16000 fan reports 1.3e8 pairs, 1 GB of output, and needs about 3 GB).
 // Counters: pairs (k), and the kernel's filtered / exact predicate and construction counts per run.
 #include <benchmark/benchmark.h>
 
@@ -88,6 +89,20 @@ Input grid(int n) {
 double down(double v) { return v - std::fabs(v) * 0x1p-49 - 0x1p-1000; }
 double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 
+// Two stable counting-sort passes (by second, then first index): O(k + n), like the sweep's.
+void sort_pairs(Pairs& pairs, std::uint32_t n) {
+  Pairs buffer(pairs.size());
+  std::vector<std::size_t> start;
+  auto pass = [&](const Pairs& from, Pairs& to, bool by_first) {
+    start.assign(std::size_t{n} + 1, 0);
+    for (const auto& q : from) ++start[(by_first ? q.first : q.second) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    for (const auto& q : from) to[start[by_first ? q.first : q.second]++] = q;
+  };
+  pass(pairs, buffer, false);
+  pass(buffer, pairs, true);
+}
+
 Pairs box_scan(const Input& in) {
   struct Box {
     double xlo, xhi, ylo, yhi;
@@ -112,7 +127,7 @@ Pairs box_scan(const Input& in) {
       if (segments_intersect(a, b, c, d)) out.emplace_back(std::min(bi.seg, bj.seg), std::max(bi.seg, bj.seg));
     }
   }
-  std::sort(out.begin(), out.end());
+  sort_pairs(out, static_cast<std::uint32_t>(in.segments.size()));
   return out;
 }
 
@@ -142,11 +157,8 @@ void register_all() {
   const Family families[] = {{"parallel", parallel}, {"fan", fan}, {"short", short_segments}, {"grid", grid}};
   for (const Family& f : families) {
     for (int n : {1000, 4000, 16000}) {
-      const bool fan_too_big = std::string(f.name) == "fan" && n > 4000;
-      if (fan_too_big) continue;
       auto in = std::make_shared<const Input>(f.make(n));
       for (bool use_sweep : {true, false}) {
-        if (!use_sweep && std::string(f.name) == "grid" && n > 4000) continue;
         const std::string name = std::string("BM_SweepPairs/") + (use_sweep ? "sweep/" : "boxscan/") + f.name + "/" +
                                  std::to_string(n);
         benchmark::RegisterBenchmark(name.c_str(), run, in, use_sweep)->Unit(benchmark::kMillisecond);

@@ -113,8 +113,8 @@ class Sweep {
   Sweep& operator=(const Sweep&) = delete;
   std::vector<Pair> run();
 
-  const RatPoint& lo(std::uint32_t s) const { return points_[lo_[s]]; }
-  const RatPoint& hi(std::uint32_t s) const { return points_[hi_[s]]; }
+  const RatPoint& lo(std::uint32_t s) const { return ends_of_[2 * std::size_t{s}]; }
+  const RatPoint& hi(std::uint32_t s) const { return ends_of_[2 * std::size_t{s} + 1]; }
 
   /// Direction order of two segments through one point: by hi - lo, then by index.
   bool direction_less(std::uint32_t s, std::uint32_t t) const {
@@ -162,8 +162,7 @@ class Sweep {
   void test_crossing(std::uint32_t s, std::uint32_t t);
   void emit(std::uint32_t s, std::uint32_t t) { out_.emplace_back(std::min(s, t), std::max(s, t)); }
 
-  const std::vector<RatPoint>& points_;
-  std::vector<std::uint32_t> lo_, hi_;
+  std::vector<RatPoint> ends_of_;  ///< lo, hi of each segment, side by side (copies share the exact part)
   std::vector<bool> degenerate_;
   std::vector<std::uint32_t> starts_;  ///< all segments, by lo end
   std::vector<std::uint32_t> ends_;    ///< segments of positive length, by hi end
@@ -181,11 +180,10 @@ class Sweep {
 };
 
 Sweep::Sweep(const std::vector<RatPoint>& points, const std::vector<SweepSegment>& segments)
-    : points_(points), status_(StatusLess{this}) {
+    : status_(StatusLess{this}) {
   MSUM_CHECK(segments.size() < kNone);
   const auto n = static_cast<std::uint32_t>(segments.size());
-  lo_.resize(n);
-  hi_.resize(n);
+  ends_of_.reserve(2 * std::size_t{n});
   degenerate_.resize(n);
   stamp_.assign(n, 0);
   where_.resize(n);
@@ -193,8 +191,8 @@ Sweep::Sweep(const std::vector<RatPoint>& points, const std::vector<SweepSegment
     const SweepSegment& g = segments[s];
     MSUM_CHECK(g.a < points.size() && g.b < points.size());
     const Sign order = compare_xy(points[g.a], points[g.b]);
-    lo_[s] = order == Sign::Positive ? g.b : g.a;
-    hi_[s] = order == Sign::Positive ? g.a : g.b;
+    ends_of_.push_back(points[order == Sign::Positive ? g.b : g.a]);
+    ends_of_.push_back(points[order == Sign::Positive ? g.a : g.b]);
     degenerate_[s] = order == Sign::Zero;
     starts_.push_back(s);
     if (!degenerate_[s]) ends_.push_back(s);
@@ -227,7 +225,7 @@ std::vector<Pair> Sweep::run() {
     }
   }
   MSUM_CHECK(status_.empty());
-  sort_pairs(out_, static_cast<std::uint32_t>(lo_.size()));
+  sort_pairs(out_, static_cast<std::uint32_t>(degenerate_.size()));
   MSUM_CHECK(std::adjacent_find(out_.begin(), out_.end()) == out_.end());
   return std::move(out_);
 }

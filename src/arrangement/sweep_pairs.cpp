@@ -61,8 +61,9 @@
 // the status and the queue; sum over events of |S(p)| is O(n + k) (every segment of S(p)
 // other than one pairs with another segment of S(p) in a pair that is charged at most four
 // times: at the lo and hi end of each member, or at their one crossing). The pairs are sorted
-// by two counting-sort passes, O(n + k). Total O((n + k) log n) time, O(n + k) space; every
-// predicate exact (kernel.hpp), no doubles.
+// by two counting-sort passes, O(n + k). Total O((n + k) log n) time, O(n + k) space. Every
+// decision is a kernel predicate (kernel.hpp: exact; its double filters answer only when their
+// error bound proves the sign); no epsilon, no coordinate compared in doubles here.
 #include "arrangement/sweep_pairs.hpp"
 
 #include <algorithm>
@@ -171,8 +172,8 @@ class Sweep {
   Status status_;
   std::vector<Status::iterator> where_;  ///< each status segment's node
   std::vector<Status::node_type> spare_;  ///< nodes of erased segments, for reuse
-  std::vector<std::uint32_t> stamp_;      ///< the last event whose point the segment passes through
-  std::uint32_t event_ = 0;
+  std::vector<std::uint64_t> stamp_;  ///< the last event whose point the segment passes through
+  std::uint64_t event_ = 0;           ///< 64 bits: 2n + k events may exceed 2^32
   const RatPoint* point_ = nullptr;  ///< the current event point
   std::vector<Member> members_;      ///< S(p) minus zero-length segments, sorted by direction_less
   std::vector<std::uint32_t> points_here_, starting_, others_;  // scratch of handle_event, report

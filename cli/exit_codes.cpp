@@ -23,6 +23,8 @@ int exit_code_for(ErrorCode code) {
       return kExitOutOfRange;
     case ErrorCode::Unsupported:
       return kExitUsage;
+    case ErrorCode::Io:
+      return kExitNoInput;
   }
   return kExitInternal;  // an ErrorCode this switch does not know: a bug
 }

@@ -16,7 +16,8 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Run `msum COMMAND --help` for the options of a command.\n"
-      "Exit status: 0 ok, 2 usage error, 3 invalid input, 4 input outside the exact range, 70 internal error.");
+      "Exit status: 0 ok, 2 usage error, 3 invalid input, 4 input outside the exact range,\n"
+      "66 an input file cannot be opened or read, 70 internal error (a bug).");
   const Command commands[] = {add_sum_command(app), add_decompose_command(app), add_bench_command(app)};
   try {
     app.parse(argc, argv);

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // parse_polygon_file / parse_polygon_text: the format from the extension, a ":K" selector, dispatch.
 #include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
 
 #include "io/read_internal.hpp"
 
@@ -35,6 +38,36 @@ Result<ParsedInput> dispatch(std::string_view text, std::string_view format_hint
                             -1, -1, -1, ErrorCode::Unsupported);
 }
 
+/// The bytes of `path`, or an ErrorCode::Io error naming the file and the reason ("No such file or
+/// directory", "is a directory", "Permission denied"). std::ifstream opens a directory without
+/// complaint on Linux and then fails to read it, so that case is checked first.
+std::string lower_first(std::string s) {
+  if (!s.empty()) s[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+Result<std::string> read_whole_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return detail::read_error(path, "cannot open the file: it is a directory", -1, -1, -1, ErrorCode::Io);
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::string why = errno != 0 ? lower_first(std::strerror(errno)) : "unknown reason";
+    return detail::read_error(path, "cannot open the file: " + why, -1, -1, -1, ErrorCode::Io);
+  }
+  // istream::read, unlike `<< rdbuf()`, sets badbit on the input stream when the read fails.
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) {
+    std::string why = errno != 0 ? lower_first(std::strerror(errno)) : "read error";
+    return detail::read_error(path, "cannot read the file: " + why, -1, -1, -1, ErrorCode::Io);
+  }
+  return text;
+}
+
 }  // namespace
 
 Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptions& options) {
@@ -54,13 +87,10 @@ Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptio
       }
     }
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return detail::read_error(path, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return detail::read_error(path, "cannot read the file");
+  auto text = read_whole_file(path);
+  if (!text) return text.error();
   // Messages name the polygon as given, selector included ("chain.dat:2").
-  return dispatch(text.str(), path, selector > 0 ? spec : path, selector, options);
+  return dispatch(text.value(), path, selector > 0 ? spec : path, selector, options);
 }
 
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# CLI usage: bad arguments exit 2, help and version exit 0, unimplemented methods say so, missing files exit 3.
+# CLI usage: bad arguments exit 2, help and version exit 0, unimplemented methods say so, input files that cannot be opened or read exit 66.
 source "$(dirname "$0")/common.bash"
 square a.dat 0 0 1
 square b.dat 0 0 2
@@ -33,9 +33,20 @@ for u in arrangement incremental divide-conquer; do
   run sum "$A" "$B" --union $u; expect_rc 0 "--union $u"
 done
 
-run sum "$TMP/missing.dat" "$B"; expect_rc 3 "missing input file"
-expect_err "cannot open" "missing file message"
-expect_err "missing\.dat" "missing file is named"
+run sum "$TMP/missing.dat" "$B"; expect_rc 66 "missing input file"
+expect_err "^msum: .*missing\.dat: cannot open the file: no such file" "missing file is named, with the reason"
+run sum "$A" "$TMP/missing.wkt"; expect_rc 66 "missing second input file"
+expect_err "missing\.wkt" "missing second file is named"
+mkdir "$TMP/dir.dat"
+run sum "$TMP/dir.dat" "$B"; expect_rc 66 "a directory as input"
+expect_err "dir\.dat: cannot open the file: it is a directory" "directory input is named"
+run decompose "$TMP/missing.dat" --method slab; expect_rc 66 "decompose, missing input"
+run bench "$A" "$TMP/missing.dat" --repeat 1; expect_rc 66 "bench, missing input"
+cp "$A" "$TMP/locked.dat"; chmod 000 "$TMP/locked.dat"
+if [ ! -r "$TMP/locked.dat" ]; then  # root reads it anyway; then there is nothing to test
+  run sum "$TMP/locked.dat" "$B"; expect_rc 66 "unreadable input file"
+  expect_err "locked\.dat: cannot open the file: permission denied" "unreadable file is named"
+fi
 run sum "$A" "$B" -o "$TMP/no/such/dir/out.dat"; expect_rc 2 "unwritable -o"
 expect_err "cannot write" "unwritable -o message"
 

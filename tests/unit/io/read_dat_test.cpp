@@ -128,7 +128,15 @@ TEST(ReadDat, SelectorBeyondTheFile) {
 TEST(ReadDat, MissingFile) {
   Result<ParsedInput> in = parse_polygon_file(kData + "/no-such-file.dat");
   ASSERT_FALSE(in.ok());
+  EXPECT_EQ(in.error().code, ErrorCode::Io);
   EXPECT_TRUE(has(in.error().describe(), "no-such-file.dat: cannot open")) << in.error().describe();
+}
+
+TEST(ReadDat, DirectoryIsAnIoErrorNotASyntaxError) {
+  Result<ParsedInput> in = parse_polygon_file(kData + "/bad");
+  ASSERT_FALSE(in.ok());
+  EXPECT_EQ(in.error().code, ErrorCode::Io);
+  EXPECT_TRUE(has(in.error().describe(), "bad: cannot open the file: it is a directory")) << in.error().describe();
 }
 
 TEST(ReadDat, ReadsMsumOwnOutputWithAPolygonCount) {

@@ -2,6 +2,7 @@
 // `msum sum A B`: the Minkowski sum of two polygon files, written in a chosen format.
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -35,19 +36,20 @@ SvgScene make_scene(const Inputs& in, const SumResult& r, const std::vector<RatP
   scene.sum = sum;
   scene.arrangement_edges = to_input_units(r.arrangement_edges, k);
   return scene;
+  if (r.has_tight_set) scene.tight = unscale(r.tight, k);
 }
 
 std::string render(Format format, const std::vector<RatPolygonWithHoles>& sum, const SumResult& r,
                    const Inputs& in) {
   switch (format) {
+  // The tight set goes into every format but dat, which holds polygons only (DESIGN.md).
+  std::optional<TightSet> tight;
+  if (r.has_tight_set) tight = unscale(r.tight, in.grid.scale_exponent);
+  const TightSet* t = tight ? &*tight : nullptr;
     case Format::Dat: return write_dat(sum);
-    case Format::Wkt: return write_wkt(sum);
-    case Format::GeoJson: return write_geojson(sum);
-    case Format::Json: {
-      if (!r.has_tight_set) return write_json(sum, &r.stats);
-      const TightSet tight = unscale(r.tight, in.grid.scale_exponent);
-      return write_json(sum, &r.stats, &tight);
-    }
+    case Format::Wkt: return write_wkt(sum, t);
+    case Format::GeoJson: return write_geojson(sum, t);
+    case Format::Json: return write_json(sum, &r.stats, t);
     case Format::Svg: return write_svg(make_scene(in, r, sum));
   }
   return {};
@@ -73,6 +75,10 @@ int run_sum(const SumArgs& args) {
   const SumResult& r = result.value();
 
   Stopwatch write_clock;
+  if (r.has_tight_set && format.value() == Format::Dat) {
+    std::cerr << "msum: note: dat holds polygons only, so the tight set is not written; "
+                 "--format json, wkt, geojson or svg include it\n";
+  }
   std::vector<RatPolygonWithHoles> sum = unscale(r.polygons, in.grid.scale_exponent);
   if (int rc = write_output(args.output, render(format.value(), sum, r, in)); rc != kExitOk) return rc;
   if (!args.svg.empty())
@@ -111,7 +117,8 @@ Command add_sum_command(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_flag("--tight", args->tight,
                 "Also compute the tight set: placements where Q touches P without overlapping inside the sum "
-                "(exact fits); written by --format json, counted in the summary. Builds the full arrangement");
+                "(exact fits); written by every format but dat (json exactly; wkt, geojson and svg for viewing), "
+                "counted in the summary. Builds the full arrangement");
   args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
                                        "Print a human summary (sizes, exact area, stage times) on stderr "
                                        "[default: only with -o]");

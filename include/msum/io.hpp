@@ -74,8 +74,13 @@ Result<Format> parse_format(std::string_view name);  ///< "dat", "wkt", "geojson
 /// Count of polygons, then each as outer ring (n, then n "x y" lines, exact p/q), hole count,
 /// and each hole the same way.
 std::string write_dat(const std::vector<RatPolygonWithHoles>& polygons);
-std::string write_wkt(const std::vector<RatPolygonWithHoles>& polygons);       ///< MULTIPOLYGON, doubles
-std::string write_geojson(const std::vector<RatPolygonWithHoles>& polygons);   ///< doubles, for viewing
+/// MULTIPOLYGON, doubles. With `tight` (even an empty one): GEOMETRYCOLLECTION (MULTIPOLYGON (...),
+/// POINT (x y)..., LINESTRING (x1 y1, x2 y2)...), points first, each in the tight set's order.
+std::string write_wkt(const std::vector<RatPolygonWithHoles>& polygons, const TightSet* tight = nullptr);
+/// A FeatureCollection whose first feature is the MultiPolygon, doubles, for viewing. With `tight`,
+/// then one Point feature per tight point and one LineString per tight segment, each with
+/// properties {"msum:tight": true}.
+std::string write_geojson(const std::vector<RatPolygonWithHoles>& polygons, const TightSet* tight = nullptr);
 /// Exact JSON: {"polygons":[{"outer":[["x","y"],...],"holes":[...]}], "area":"p/q",
 /// "tight":{"points":[["x","y"],...],"segments":[[["x","y"],["x","y"]],...]}, "stats":{...}} with
 /// coordinates as exact strings such as "7/2"; "tight" only when given.
@@ -103,3 +108,4 @@ struct SvgScene {
 std::string write_svg(const SvgScene& scene);
 
 }  // namespace msum
+  TightSet tight;  ///< drawn over the sum: points as dots, segments as thick lines

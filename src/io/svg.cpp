@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// SVG picture of a sum: inputs, their convex pieces, the sum (even-odd fill) and its arrangement.
+// SVG picture of a sum: inputs, their convex pieces, the sum (even-odd fill), its arrangement and tight set.
 #include <algorithm>
 #include <cstdio>
 
@@ -123,6 +123,9 @@ constexpr Layer kPiecesP{"pieces-p",
 constexpr Layer kPiecesQ{"pieces-q",
                          R"(fill="none" stroke="#238b45" stroke-width="0.6" stroke-opacity="0.6" stroke-dasharray="3 2")"};
 
+constexpr const char* kTightColour = "#d94801";
+constexpr double kTightDotRadiusPx = 3;
+
 void append_layer(std::string& out, const Layer& layer, const std::string& d) {
   if (d.empty()) return;
   out += "<path id=\"" + std::string(layer.id) + "\" " + layer.style + " fill-rule=\"evenodd\" d=\"" + d + "\"/>\n";
@@ -140,6 +143,21 @@ std::string edges_path(const Frame& f, const std::vector<std::pair<RatPoint, Rat
   return d;
 }
 
+/// Tight segments as thick lines and tight points as dots, over everything else.
+void append_tight(std::string& out, const Frame& f, const TightSet& tight) {
+  if (tight.empty()) return;
+  out += "<g id=\"tight\" fill=\"" + std::string(kTightColour) + "\" stroke=\"" + kTightColour +
+         "\" stroke-width=\"3\" stroke-linecap=\"round\">\n";
+  for (const auto& [a, b] : tight.segments) out += "<path d=\"M " + f.point(a) + " L " + f.point(b) + "\"/>\n";
+  for (const RatPoint& p : tight.points) {
+    std::string xy = f.point(p);
+    std::size_t space = xy.find(' ');
+    out += "<circle cx=\"" + xy.substr(0, space) + "\" cy=\"" + xy.substr(space + 1) + "\" r=\"" +
+           number(kTightDotRadiusPx) + "\" stroke=\"none\"/>\n";
+  }
+  out += "</g>\n";
+}
+
 std::vector<std::pair<std::string, const char*>> legend_lines(const SvgScene& s) {
   std::vector<std::pair<std::string, const char*>> lines;  // text, colour of its swatch
   auto with_pieces = [](std::string text, std::size_t pieces) {
@@ -149,6 +167,11 @@ std::vector<std::pair<std::string, const char*>> legend_lines(const SvgScene& s)
   if (!s.q.empty() || !s.pieces_q.empty()) lines.emplace_back(with_pieces("Q: " + describe_set(s.q), s.pieces_q.size()), "#238b45");
   if (!s.sum.empty()) lines.emplace_back("P + Q: " + describe_set(s.sum), "#08519c");
   if (!s.arrangement_edges.empty()) lines.emplace_back("arrangement: " + plural(s.arrangement_edges.size(), "edge", "edges"), "#525252");
+  if (!s.tight.empty()) {
+    lines.emplace_back("tight set: " + plural(s.tight.points.size(), "point", "points") + ", " +
+                           plural(s.tight.segments.size(), "segment", "segments"),
+                       kTightColour);
+  }
   return lines;
 }
 
@@ -176,6 +199,11 @@ std::string write_svg(const SvgScene& scene) {
     box.add(a);
     box.add(b);
   }
+  for (const RatPoint& p : scene.tight.points) box.add(p);
+  for (const auto& [a, b] : scene.tight.segments) {
+    box.add(a);
+    box.add(b);
+  }
   auto lines = legend_lines(scene);
   Frame f(box, kLineHeightPx * static_cast<double>(lines.size()) + 8);
 
@@ -189,6 +217,7 @@ std::string write_svg(const SvgScene& scene) {
   append_layer(out, kQ, polygons_path(f, scene.q));
   append_layer(out, kPiecesP, pieces_path(f, scene.pieces_p));
   append_layer(out, kPiecesQ, pieces_path(f, scene.pieces_q));
+  append_tight(out, f, scene.tight);
   append_legend(out, lines);
   out += "</svg>\n";
   return out;

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# msum sum --tight: the exact tight set in JSON (input units) and in the summary.
+# msum sum --tight: the tight set in JSON (exact, input units), WKT, GeoJSON and SVG, and in the summary; not in dat.
 source "$(dirname "$0")/common.bash"
 
 # A U whose slot is exactly as wide as the square, in decimal units (scale 10^1).
@@ -13,4 +13,28 @@ for d in slab angle-bisector greedy-convex; do
 done
 run sum "$TMP/u.dat" "$TMP/sq.dat" --format json; expect_rc 0 "no --tight"
 grep -q '"tight"' "$TMP/out" && fail "without --tight the JSON has no tight set"
+
+# Every format but dat carries the tight set (DESIGN.md).
+run sum "$TMP/u.dat" "$TMP/sq.dat" --tight --format wkt; expect_rc 0 "--tight --format wkt"
+grep -Eq '^GEOMETRYCOLLECTION \(MULTIPOLYGON \(\(\(.*\)\)\), LINESTRING \(1\.5 1\.5, 1\.5 2\.5\)\)$' "$TMP/out" \
+  || fail "wkt: a GEOMETRYCOLLECTION of the MULTIPOLYGON and the tight LINESTRING: $(cat "$TMP/out")"
+run sum "$TMP/u.dat" "$TMP/sq.dat" --format wkt; expect_rc 0 "--format wkt without --tight"
+grep -q '^MULTIPOLYGON' "$TMP/out" || fail "wkt without --tight stays a MULTIPOLYGON: $(cat "$TMP/out")"
+run sum "$TMP/u.dat" "$TMP/sq.dat" --tight --format geojson; expect_rc 0 "--tight --format geojson"
+python3 - "$TMP/out" <<'PY' || fail "geojson: the MultiPolygon first, then one LineString feature marked msum:tight"
+import json, sys
+fc = json.load(open(sys.argv[1]))
+kinds = [(f["geometry"]["type"], f["properties"].get("msum:tight")) for f in fc["features"]]
+assert kinds == [("MultiPolygon", None), ("LineString", True)], kinds
+assert fc["features"][1]["geometry"]["coordinates"] == [[1.5, 1.5], [1.5, 2.5]]
+PY
+run sum "$TMP/u.dat" "$TMP/sq.dat" --tight --format svg; expect_rc 0 "--tight --format svg"
+grep -q '<g id="tight"' "$TMP/out" || fail "svg draws the tight set"
+grep -q 'tight set: 0 points, 1 segment<' "$TMP/out" || fail "svg legend counts the tight set"
+run sum "$TMP/u.dat" "$TMP/sq.dat" --tight -o "$TMP/sum.wkt" --svg "$TMP/sum.svg" --no-summary; expect_rc 0 "--tight -o .wkt --svg"
+grep -q 'LINESTRING' "$TMP/sum.wkt" || fail "-o sum.wkt carries the tight set"
+grep -q '<g id="tight"' "$TMP/sum.svg" || fail "--svg draws the tight set"
+run sum "$TMP/u.dat" "$TMP/sq.dat" --tight; expect_rc 0 "--tight --format dat"
+grep -q '^1$' "$TMP/out" || fail "dat holds the polygons: $(head -3 "$TMP/out")"
+expect_err "dat holds polygons only, so the tight set is not written" "dat says where the tight set went"
 finish

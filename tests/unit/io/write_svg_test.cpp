@@ -67,6 +67,21 @@ TEST(WriteSvg, EmptyPartsAreLeftOutAndOutputIsDeterministic) {
   EXPECT_EQ(write_svg(scene()), write_svg(scene()));
 }
 
+TEST(WriteSvg, TightSetIsDrawnOverTheSumWithALegendLine) {
+  SvgScene s = scene();
+  s.tight.points = {rp(3, 3)};
+  s.tight.segments = {{rp(1, 0), rp(1, 3)}};
+  std::string svg = write_svg(s);
+  auto at = svg.find("<g id=\"tight\"");
+  ASSERT_NE(at, std::string::npos) << svg;
+  EXPECT_GT(at, svg.find("id=\"sum\""));  // drawn after (over) the sum
+  // Legend of 5 lines now: top = 20 + 5 * 20 + 8 = 128 px; (1, 0) -> x 20 + 800/3, y 128 + 800.
+  EXPECT_TRUE(contains(svg, "<path d=\"M 286.67 928.00 L 286.67 128.00\"/>")) << svg;
+  EXPECT_TRUE(contains(svg, "<circle cx=\"820.00\" cy=\"128.00\" r=\"3.00\"")) << svg;
+  EXPECT_TRUE(contains(svg, "tight set: 1 point, 1 segment<")) << svg;
+  EXPECT_FALSE(contains(write_svg(scene()), "id=\"tight\""));
+}
+
 TEST(WriteSvg, EmptySceneIsStillAValidPicture) {
   std::string svg = write_svg(SvgScene{});
   EXPECT_TRUE(contains(svg, "<svg "));

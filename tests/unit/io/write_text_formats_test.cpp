@@ -34,6 +34,45 @@ TEST(WriteGeoJson, FeatureCollectionOfOneMultiPolygon) {
             "[[[5.5,0],[6,0],[6,0.3333333333333333],[5.5,0]]]]}}]}\n");
 }
 
+TightSet point_and_segment() {
+  TightSet t;
+  t.points = {RatPoint(mpq_class(1, 2), mpq_class(7))};
+  t.segments = {{rp(3, 1), RatPoint(mpq_class(3), mpq_class(5, 2))}};
+  return t;
+}
+
+TEST(WriteWkt, TightSetMakesAGeometryCollection) {
+  TightSet t = point_and_segment();
+  EXPECT_EQ(write_wkt(square_with_hole_and_triangle(), &t),
+            "GEOMETRYCOLLECTION (MULTIPOLYGON (((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 3, 3 3, 3 1, 1 1)), "
+            "((5.5 0, 6 0, 6 0.3333333333333333, 5.5 0))), POINT (0.5 7), LINESTRING (3 1, 3 2.5))\n");
+}
+
+TEST(WriteWkt, EmptyTightSetStillMakesACollection) {
+  TightSet none;
+  EXPECT_EQ(write_wkt({}, &none), "GEOMETRYCOLLECTION (MULTIPOLYGON EMPTY)\n");
+  TightSet t = point_and_segment();
+  EXPECT_EQ(write_wkt({}, &t), "GEOMETRYCOLLECTION (MULTIPOLYGON EMPTY, POINT (0.5 7), LINESTRING (3 1, 3 2.5))\n");
+}
+
+TEST(WriteGeoJson, TightSetAsMarkedPointAndLineStringFeatures) {
+  TightSet t = point_and_segment();
+  std::vector<RatPolygonWithHoles> one = {square_with_hole_and_triangle()[1]};
+  EXPECT_EQ(write_geojson(one, &t),
+            "{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"properties\":{},"
+            "\"geometry\":{\"type\":\"MultiPolygon\",\"coordinates\":[\n"
+            "[[[5.5,0],[6,0],[6,0.3333333333333333],[5.5,0]]]]}},\n"
+            "{\"type\":\"Feature\",\"properties\":{\"msum:tight\":true},"
+            "\"geometry\":{\"type\":\"Point\",\"coordinates\":[0.5,7]}},\n"
+            "{\"type\":\"Feature\",\"properties\":{\"msum:tight\":true},"
+            "\"geometry\":{\"type\":\"LineString\",\"coordinates\":[[3,1],[3,2.5]]}}]}\n");
+}
+
+TEST(WriteGeoJson, EmptyTightSetAddsNoFeature) {
+  TightSet none;
+  EXPECT_EQ(write_geojson(square_with_hole_and_triangle(), &none), write_geojson(square_with_hole_and_triangle()));
+}
+
 TEST(WriteGeoJson, EmptySetHasNoCoordinates) {
   EXPECT_EQ(write_geojson({}),
             "{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"properties\":{},"

@@ -31,6 +31,7 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
   for (const std::string& spec : specs) {
     auto parsed = parse_polygon_file(spec, parse_options);
     if (!parsed) return parsed.error();
+    for (const std::string& note : parsed.value().notes) std::cerr << "msum: note: " << note << '\n';
     in.parsed.push_back(std::move(parsed).value());
   }
   std::vector<const ParsedInput*> all;

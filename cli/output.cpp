@@ -2,6 +2,7 @@
 // Output format choice (flag, then file extension) and writing to a file or stdout.
 #include "output.hpp"
 
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -15,8 +16,16 @@ Result<Format> choose_format(const std::string& name, const std::string& path, F
   auto dot = path.rfind('.');
   auto slash = path.rfind('/');
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
-    auto by_extension = parse_format(std::string_view(path).substr(dot + 1));
+    std::string extension = path.substr(dot + 1);
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    auto by_extension = parse_format(extension);
     if (by_extension) return by_extension;
+    // Writing dat into "sum.txt" or "sum.png" would be a surprise: say so instead.
+    Error e;
+    e.code = ErrorCode::Unsupported;
+    e.message = "cannot tell the output format from the extension of '" + path + "' (." + path.substr(dot + 1) +
+                " is none of .dat, .wkt, .geojson, .json, .svg); give --format";
+    return e;
   }
   return fallback;
 }

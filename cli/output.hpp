@@ -9,7 +9,8 @@
 namespace msum::cli {
 
 /// The format named by --format; else the one the -o file's extension names (.dat, .wkt,
-/// .geojson, .json, .svg); else `fallback`. Unknown names are ErrorCode::Unsupported (exit 2).
+/// .geojson, .json, .svg, in any case); else, when the file has no extension or there is no -o,
+/// `fallback`. An unknown name or extension is ErrorCode::Unsupported (exit 2).
 Result<Format> choose_format(const std::string& name, const std::string& path, Format fallback);
 
 /// Writes `text` to `path`, or to stdout when `path` is empty. Returns kExitOk, or prints

@@ -23,6 +23,7 @@ struct SumArgs {
   std::string format, output, svg;
   bool summary = false;
   bool tight = false;
+  bool exact_area = false;
   CLI::Option* summary_option = nullptr;
 };
 
@@ -35,17 +36,17 @@ SvgScene make_scene(const Inputs& in, const SumResult& r, const std::vector<RatP
   scene.pieces_q = to_input_units(r.pieces_q, k);
   scene.sum = sum;
   scene.arrangement_edges = to_input_units(r.arrangement_edges, k);
-  return scene;
   if (r.has_tight_set) scene.tight = unscale(r.tight, k);
+  return scene;
 }
 
 std::string render(Format format, const std::vector<RatPolygonWithHoles>& sum, const SumResult& r,
                    const Inputs& in) {
-  switch (format) {
   // The tight set goes into every format but dat, which holds polygons only (DESIGN.md).
   std::optional<TightSet> tight;
   if (r.has_tight_set) tight = unscale(r.tight, in.grid.scale_exponent);
   const TightSet* t = tight ? &*tight : nullptr;
+  switch (format) {
     case Format::Dat: return write_dat(sum);
     case Format::Wkt: return write_wkt(sum, t);
     case Format::GeoJson: return write_geojson(sum, t);
@@ -74,11 +75,11 @@ int run_sum(const SumArgs& args) {
   if (!result) return report(name_operand(result.error(), in));
   const SumResult& r = result.value();
 
-  Stopwatch write_clock;
   if (r.has_tight_set && format.value() == Format::Dat) {
     std::cerr << "msum: note: dat holds polygons only, so the tight set is not written; "
                  "--format json, wkt, geojson or svg include it\n";
   }
+  Stopwatch write_clock;
   std::vector<RatPolygonWithHoles> sum = unscale(r.polygons, in.grid.scale_exponent);
   if (int rc = write_output(args.output, render(format.value(), sum, r, in)); rc != kExitOk) return rc;
   if (!args.svg.empty())
@@ -90,6 +91,7 @@ int run_sum(const SumArgs& args) {
     std::cerr << "msum sum " << args.a << " " << args.b << '\n';
     SumSummary summary{{args.a, args.b}, &in, &sum_options, &r.stats, &sum, nullptr, in.ms_read, ms_sum, ms_write};
     if (r.has_tight_set) summary.tight = &r.tight;
+    summary.exact_area = args.exact_area;
     print_summary(std::cerr, summary);
   }
   return kExitOk;
@@ -122,6 +124,10 @@ Command add_sum_command(CLI::App& app) {
   args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
                                        "Print a human summary (sizes, exact area, stage times) on stderr "
                                        "[default: only with -o]");
+  cmd->add_flag("--exact-area", args->exact_area,
+                "In the summary, print the exact area p/q in full even when it has thousands of digits "
+                "[default: the nearest double and the digit count when longer than " +
+                    std::to_string(kMaxSummaryAreaChars) + " characters]");
   add_input_options(*cmd, args->input);
   return {cmd, [args] { return run_sum(*args); }};
 }

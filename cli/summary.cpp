@@ -48,7 +48,32 @@ std::size_t output_vertices(const std::vector<RatPolygonWithHoles>& polygons) {
   return n;
 }
 
+/// 2700 -> "2,700".
+std::string with_thousands(std::size_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+std::string digit_count(const mpz_class& v) {
+  std::size_t n = mpz_class(abs(v)).get_str().size();
+  return with_thousands(n) + (n == 1 ? " digit" : " digits");
+}
+
 }  // namespace
+
+std::string describe_area(const mpq_class& area, bool exact) {
+  std::string text = to_exact_string(area);
+  if (exact || text.size() <= kMaxSummaryAreaChars) return text + " = " + to_double_string(area);
+  mpq_class a(area);
+  a.canonicalize();
+  std::string size = a.get_den() == 1 ? "an integer of " + digit_count(a.get_num())
+                                      : "p/q of " + digit_count(a.get_num()) + " / " + digit_count(a.get_den());
+  return to_double_string(area) + " (exact: " + size + "; --exact-area prints it)";
+}
 
 void print_summary(std::ostream& out, const SumSummary& s) {
   const SumStats& st = *s.stats;
@@ -74,7 +99,7 @@ void print_summary(std::ostream& out, const SumSummary& s) {
         << count(s.tight->segments.size(), "segment", "segments") << " (placements where Q fits exactly)\n";
   }
   mpq_class a = area(polygons);
-  out << "  area         " << to_exact_string(a) << " = " << to_double_string(a) << '\n';
+  out << "  area         " << describe_area(a, s.exact_area) << '\n';
   out << "  time (ms)    read " << ms(s.ms_read) << ", decompose " << ms(st.ms_decompose) << ", convex sums "
       << ms(st.ms_convex_sums) << ", union " << ms(st.ms_union);
   if (s.tight) out << ", tight set " << ms(st.ms_tight);

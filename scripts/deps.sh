@@ -11,7 +11,10 @@ done
 if ((${#missing[@]})); then
   sudo=""
   [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  # Another install (unattended-upgrades, a colleague's build) may hold the dpkg or lists lock:
+  # wait for it, up to MSUM_APT_LOCK_TIMEOUT seconds (default 600), instead of failing at once.
+  lock=(-o "DPkg::Lock::Timeout=${MSUM_APT_LOCK_TIMEOUT:-600}")
   echo "installing: ${missing[*]}" >&2
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  $sudo apt-get "${lock[@]}" update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get "${lock[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi

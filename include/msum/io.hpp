@@ -18,6 +18,10 @@ namespace msum {
 struct ParsedInput {
   std::string file;  ///< the file as given, with its ":K" selector if any (names it in errors)
   std::vector<std::vector<RatRing>> polygons;
+  std::string format;  ///< the reader that read it: ".dat", ".wkt" or ".geojson"
+  /// What the reader repaired and the user should hear about, one sentence each, located like an
+  /// error ("a.wkt: polygon 0, ring 1: ..."); the CLI prints them on stderr as notes.
+  std::vector<std::string> notes;
 };
 
 struct ParseOptions {
@@ -27,7 +31,9 @@ struct ParseOptions {
 /// Reads a polygon file; the format comes from the extension (.dat, .wkt, .geojson, .json).
 /// "FILE:1" / "FILE:2" select the first / second polygon of a two-polygon .dat file (CGAL's
 /// bench files). Coordinates are read exactly (integers, p/q, decimals; never via double).
-/// Errors: ErrorCode::Syntax (with file and, where known, line/ring/vertex in the message).
+/// Errors: ErrorCode::Io when the file cannot be opened or read; ErrorCode::Syntax (with file and,
+/// where known, line/ring/vertex in the message). A WKT ring that does not repeat its first vertex
+/// is closed, with a note; GeoJSON rings must be closed (RFC 7946).
 Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptions& options = {});
 /// The same from text already in memory (`format_hint` is an extension such as ".wkt").
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,
@@ -104,8 +110,8 @@ struct SvgScene {
   std::vector<ConvexPiece> pieces_p, pieces_q;
   std::vector<RatPolygonWithHoles> sum;
   std::vector<std::pair<RatPoint, RatPoint>> arrangement_edges;
+  TightSet tight;  ///< drawn over the sum: points as dots, segments as thick lines
 };
 std::string write_svg(const SvgScene& scene);
 
 }  // namespace msum
-  TightSet tight;  ///< drawn over the sum: points as dots, segments as thick lines

@@ -131,14 +131,20 @@ MethodOutput run_method(const PolygonWithHoles& polygon, const DecompositionOpti
 
 }  // namespace decompose_detail
 
+namespace {
+
+std::string counted(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
+}  // namespace
+
 Result<Decomposition> decompose(const PolygonWithHoles& polygon, const DecompositionOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const bool convex = decompose_detail::takes_convex_shortcut(polygon);
   if (options.method == DecompositionMethod::None && !convex) {
     return make_error(ErrorCode::Unsupported,
                       "decomposition 'none' takes only convex polygons; this one has " +
-                          std::to_string(decompose_detail::reflex_vertex_count(polygon)) + " reflex vertices and " +
-                          std::to_string(polygon.holes().size()) + " holes");
+                          counted(decompose_detail::reflex_vertex_count(polygon), "reflex vertex", "reflex vertices") +
+                          " and " + counted(polygon.holes().size(), "hole", "holes"));
   }
   if (options.method == DecompositionMethod::Slab) {
     const Point& d = options.direction;

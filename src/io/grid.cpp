@@ -158,9 +158,14 @@ Result<GridMapping> choose_grid(const std::vector<const ParsedInput*>& inputs, c
       return m;
     }
     if (!options.snap) {
-      return out_of_range(need, need == 0 ? std::string()
-                                          : " (scale 10^" + std::to_string(need) +
-                                                " is what makes every coordinate exact; --snap would choose a coarser grid)");
+      // --snap helps only when some coarser grid holds the largest coordinate (rounding is monotone,
+      // so scale 10^0 is the test); otherwise the input is too large at every scale.
+      std::string why;
+      if (need > 0) {
+        why = " (scale 10^" + std::to_string(need) + " is what makes every coordinate exact; " +
+              (fits(0) ? "--snap would round to a coarser grid)" : "it is outside the range even unscaled)");
+      }
+      return out_of_range(need, why);
     }
   } else if (!options.snap) {
     if (hopeless) {
@@ -182,57 +187,104 @@ Result<GridMapping> choose_grid(const std::vector<const ParsedInput*>& inputs, c
   return out_of_range(0, " even without scaling");
 }
 
+namespace {
+
+/// The rings of polygon `p` of `input` at scale 10^k (rounded when `snapped`), or the coordinate
+/// that does not map.
+Result<std::vector<Ring>> grid_rings(const ParsedInput& input, std::size_t p, int k, bool snapped) {
+  const mpz_class scale = power_of_ten(k);
+  std::vector<Ring> rings;
+  for (std::size_t r = 0; r < input.polygons[p].size(); ++r) {
+    const RatRing& ring = input.polygons[p][r];
+    Ring grid;
+    grid.reserve(ring.size());
+    for (std::size_t v = 0; v < ring.size(); ++v) {
+      Coord xy[2];
+      for (int axis = 0; axis < 2; ++axis) {
+        CoordRef c{&input, static_cast<int>(p), static_cast<int>(r), static_cast<int>(v), axis,
+                   axis == 0 ? &ring[v].x() : &ring[v].y()};
+        mpq_class scaled = *c.value * scale;
+        mpz_class value;
+        if (scaled.get_den() == 1) {
+          value = scaled.get_num();
+        } else if (snapped) {
+          value = round_nearest(scaled);
+        } else {
+          return coord_error(ErrorCode::Inexact, c,
+                             "is not a multiple of 10^-" + std::to_string(k) + " (the grid was chosen without this input)");
+        }
+        if (!in_range(value)) {
+          return coord_error(ErrorCode::OutOfRange, c,
+                             "is " + value.get_str() + " at scale 10^" + std::to_string(k) + ", outside the exact range " +
+                                 range_text());
+        }
+        xy[axis] = value.get_si();
+      }
+      grid.push_back({xy[0], xy[1]});
+    }
+    rings.push_back(std::move(grid));
+  }
+  return rings;
+}
+
+/// The smallest k >= 0 at which every coordinate of polygon `p` is an integer (all are decimals
+/// here: the common grid is exact).
+int own_exponent(const ParsedInput& input, std::size_t p) {
+  int k = 0;
+  for (const RatRing& ring : input.polygons[p])
+    for (const RatPoint& v : ring) k = std::max({k, exact_exponent(v.x()), exact_exponent(v.y())});
+  return k;
+}
+
+/// The validation error of polygon `p`, told on the grid of that polygon alone. The common grid
+/// may be finer because of the other input; its coordinates (10^k times this file's) and a note
+/// about a scale this file never asked for would only confuse. Scaling by a power of ten changes
+/// no orientation, so the same defect is found at the same indices.
+Error invalid_polygon(const ParsedInput& input, std::size_t p, const GridMapping& mapping, Error e) {
+  int k = mapping.scale_exponent;
+  if (!mapping.snapped && k > 0) {
+    int own = own_exponent(input, p);
+    if (own < k) {
+      auto rings = grid_rings(input, p, own, false);
+      if (rings) {
+        Result<PolygonWithHoles> again = PolygonWithHoles::from_rings(std::move(rings).value());
+        if (!again) {
+          e = again.error();
+          k = own;
+        }
+      }
+    }
+  }
+  e.file = input.file;
+  e.polygon = static_cast<int>(p);
+  // Rings written closed, as WKT and GeoJSON write them, fail as a zero-length edge in .dat.
+  if (input.format == ".dat" && e.ring >= 0 && static_cast<std::size_t>(e.ring) < input.polygons[p].size()) {
+    const RatRing& ring = input.polygons[p][static_cast<std::size_t>(e.ring)];
+    if (ring.size() >= 2 && ring.front() == ring.back()) {
+      e.message += "; note that .dat rings are not closed (the edge back to the first vertex is implied): "
+                   "drop the last vertex, which repeats the first";
+    }
+  }
+  if (k > 0) {
+    e.message += " (grid coordinates: input multiplied by 10^" + std::to_string(k) + (mapping.snapped ? ", rounded" : "") +
+                 ")";
+  } else if (mapping.snapped) {
+    e.message += " (after rounding to the grid)";
+  }
+  return e;
+}
+
+}  // namespace
+
 Result<PolygonSet> to_polygon_set(const ParsedInput& input, const GridMapping& mapping) {
   if (input.polygons.empty()) return detail::read_error(input.file, "no polygon in the input", -1, -1, -1, ErrorCode::EmptyRing);
-  const mpz_class scale = power_of_ten(mapping.scale_exponent);
   std::vector<PolygonWithHoles> out;
   out.reserve(input.polygons.size());
   for (std::size_t p = 0; p < input.polygons.size(); ++p) {
-    std::vector<Ring> rings;
-    for (std::size_t r = 0; r < input.polygons[p].size(); ++r) {
-      const RatRing& ring = input.polygons[p][r];
-      Ring grid;
-      grid.reserve(ring.size());
-      for (std::size_t v = 0; v < ring.size(); ++v) {
-        Coord xy[2];
-        for (int axis = 0; axis < 2; ++axis) {
-          CoordRef c{&input, static_cast<int>(p), static_cast<int>(r), static_cast<int>(v), axis,
-                     axis == 0 ? &ring[v].x() : &ring[v].y()};
-          mpq_class scaled = *c.value * scale;
-          mpz_class value;
-          if (scaled.get_den() == 1) {
-            value = scaled.get_num();
-          } else if (mapping.snapped) {
-            value = round_nearest(scaled);
-          } else {
-            return coord_error(ErrorCode::Inexact, c,
-                               "is not a multiple of 10^-" + std::to_string(mapping.scale_exponent) +
-                                   " (the grid was chosen without this input)");
-          }
-          if (!in_range(value)) {
-            return coord_error(ErrorCode::OutOfRange, c,
-                               "is " + value.get_str() + " at scale 10^" + std::to_string(mapping.scale_exponent) +
-                                   ", outside the exact range " + range_text());
-          }
-          xy[axis] = value.get_si();
-        }
-        grid.push_back({xy[0], xy[1]});
-      }
-      rings.push_back(std::move(grid));
-    }
-    Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings(std::move(rings));
-    if (!polygon) {
-      Error e = polygon.error();
-      e.file = input.file;
-      e.polygon = static_cast<int>(p);
-      if (mapping.scale_exponent > 0) {
-        e.message += " (grid coordinates: input multiplied by 10^" + std::to_string(mapping.scale_exponent) +
-                     (mapping.snapped ? ", rounded" : "") + ")";
-      } else if (mapping.snapped) {
-        e.message += " (after rounding to the grid)";
-      }
-      return e;
-    }
+    auto rings = grid_rings(input, p, mapping.scale_exponent, mapping.snapped);
+    if (!rings) return rings.error();
+    Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings(std::move(rings).value());
+    if (!polygon) return invalid_polygon(input, p, mapping, polygon.error());
     out.push_back(std::move(polygon).value());
   }
   return PolygonSet(std::move(out));

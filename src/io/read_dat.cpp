@@ -169,6 +169,7 @@ Result<ParsedInput> read_dat(std::string_view text, const std::string& file, int
   DatReader in(text, file);
   ParsedInput out;
   out.file = file;
+  out.format = ".dat";
   if (in.at_end()) return read_error(file, "file is empty: expected the vertex count of the outer ring");
 
   if (selector > 0) {

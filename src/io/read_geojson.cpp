@@ -113,6 +113,7 @@ class GeoJsonReader {
   Result<ParsedInput> read(const Node& root) {
     ParsedInput out;
     out.file = file_;
+    out.format = ".geojson";
     if (auto e = read_object(root, "$", out)) return *e;
     if (out.polygons.empty()) return fail("no polygon in the file", -1, -1, -1, ErrorCode::EmptyRing);
     return out;
@@ -144,8 +145,9 @@ class GeoJsonReader {
       if (auto e = expect(features, Node::Kind::Array, path + ".features")) return e;
       std::size_t k = static_cast<std::size_t>(options_.feature);
       if (options_.feature < 0 || k >= features->items.size()) {
+        const std::size_t n = features->items.size();
         return fail("feature " + std::to_string(options_.feature) + " was asked for, but the collection has " +
-                        std::to_string(features->items.size()) + " features",
+                        std::to_string(n) + (n == 1 ? " feature" : " features"),
                     -1, -1, -1, ErrorCode::Unsupported);
       }
       const Node& f = features->items[k];

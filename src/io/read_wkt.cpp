@@ -5,6 +5,8 @@
 //   geometry := POLYGON body | MULTIPOLYGON ( EMPTY | '(' body {',' body} ')' )
 //   body     := EMPTY | '(' ring {',' ring} ')'
 //   ring     := EMPTY | '(' x y {',' x y} ')'      -- closed: the last vertex repeats the first
+// A ring that is not closed is closed here, with a note, rather than rejected: other readers are
+// lenient the same way, and the intent is plain.
 #include <cctype>
 #include <vector>
 
@@ -55,8 +57,9 @@ class WktReader {
   WktReader(std::vector<Token> tokens, const std::string& file) : tokens_(std::move(tokens)), file_(file) {}
 
   Result<ParsedInput> read() {
-    ParsedInput out;
-    out.file = file_;
+    out_.file = file_;
+    out_.format = ".wkt";
+    ParsedInput& out = out_;
     if (at_end()) return fail("file is empty: expected POLYGON or MULTIPOLYGON");
     std::string kind = upper(tokens_[pos_].text);
     if (kind != "POLYGON" && kind != "MULTIPOLYGON") {
@@ -86,7 +89,7 @@ class WktReader {
     }
     if (!at_end()) return fail("unexpected '" + std::string(tokens_[pos_].text) + "' after the geometry " + where());
     if (out.polygons.empty()) return fail("the geometry is EMPTY: no polygon to read", -1, -1, -1, ErrorCode::EmptyRing);
-    return out;
+    return std::move(out_);
   }
 
  private:
@@ -166,8 +169,12 @@ class WktReader {
       break;
     }
     if (!drop_closing_vertex(ring)) {
-      return fail("ring " + std::to_string(r) + " is not closed: its last vertex must repeat the first", polygon, r,
-                  static_cast<int>(ring.size()) - 1);
+      out_.notes.push_back(read_error(file_,
+                                      "ring " + std::to_string(r) +
+                                          " is not closed (its last vertex does not repeat the first); "
+                                          "closed it with an edge from the last vertex back to the first",
+                                      polygon, r)
+                               .describe());
     }
     return std::nullopt;
   }
@@ -175,6 +182,7 @@ class WktReader {
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
   const std::string& file_;
+  ParsedInput out_;
 };
 
 }  // namespace

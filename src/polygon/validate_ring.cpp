@@ -50,7 +50,8 @@ std::optional<Error> check_duplicates(const Ring& ring) {
   for (std::size_t k = 1; k < n; ++k) distinct += ring[order[k]] != ring[order[k - 1]];
   if (distinct < 3) {
     return ring_error(ErrorCode::TooFewVertices,
-                      "ring has " + std::to_string(distinct) + " distinct vertices; a polygon needs at least 3",
+                      "ring has " + std::to_string(distinct) + (distinct == 1 ? " distinct vertex" : " distinct vertices") +
+                          "; a polygon needs at least 3",
                       kNoVertex);
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -17,7 +17,6 @@ for f in "${files[@]}"; do
     trailing-token*) want=3 pattern="unexpected .* after" ;;
     non-numeric* | string-coordinate*) want=3 pattern="not a number|expected a number" ;;
     zero-denominator*) want=3 pattern="zero denominator" ;;
-    unclosed-ring*) want=3 pattern="not closed" ;;
     wkt-missing-comma*) want=3 pattern="expected ','" ;;
     too-few*) want=3 pattern="at least 3|distinct vertices" ;;
     repeated-vertex*) want=3 pattern="repeats vertex" ;;

@@ -53,7 +53,7 @@ expect_err "cannot write" "unwritable -o message"
 # `none` cannot take a hole that the other operand does not fill: exit 2, naming the file.
 printf '4\n0 0 100 0 100 100 0 100\n1\n4\n10 10 10 90 90 90 90 10\n' > "$TMP/frame.dat"
 run sum "$A" "$TMP/frame.dat" --decomposition none; expect_rc 2 "none with a hole"
-expect_err "frame\.dat: polygon 0: decomposition 'none' takes only convex polygons; this one has 4 reflex vertices and 1 holes" \
+expect_err "frame\.dat: polygon 0: decomposition 'none' takes only convex polygons; this one has 4 reflex vertices and 1 hole" \
   "the error names the operand's file"
 
 run --help; expect_rc 0 "--help"

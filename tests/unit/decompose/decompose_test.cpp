@@ -352,7 +352,7 @@ TEST(NoneDecomposition, NonConvexInputIsUnsupported) {
   Result<Decomposition> d = decompose(polygon.value(), options);
   ASSERT_FALSE(d.ok());
   EXPECT_EQ(d.error().code, ErrorCode::Unsupported);
-  EXPECT_EQ(d.error().message, "decomposition 'none' takes only convex polygons; this one has 1 reflex vertices and 0 holes");
+  EXPECT_EQ(d.error().message, "decomposition 'none' takes only convex polygons; this one has 1 reflex vertex and 0 holes");
 }
 
 TEST(GreedyConvexDecomposition, LShapeIsTwoPieces) {

@@ -171,5 +171,43 @@ TEST(GridToPolygonSet, ValidationErrorsCarryFileAndPolygon) {
   EXPECT_TRUE(has(s.error().message, "multiplied by 10^1")) << s.error().message;
 }
 
+TEST(GridToPolygonSet, DefectIsToldOnTheInputsOwnGrid) {
+  ParsedInput a = dat("4 0 0 4 0 4 0 0 4", "a.dat");           // integers, zero-length edge 1-2
+  ParsedInput b = dat("4 0 0 0.25 0 0.25 0.25 0 0.25", "b.dat");  // makes the common grid 10^2
+  Result<GridMapping> m = choose_grid({&a, &b}, {});
+  ASSERT_TRUE(m.ok());
+  ASSERT_EQ(m.value().scale_exponent, 2);
+  Result<PolygonSet> s = to_polygon_set(a, m.value());
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::ZeroLengthEdge);
+  EXPECT_EQ(s.error().vertex, 2);
+  EXPECT_TRUE(has(s.error().message, "(4, 0)")) << s.error().message;
+  EXPECT_FALSE(has(s.error().message, "10^")) << s.error().message;
+}
+
+TEST(GridToPolygonSet, ClosedDatRingGetsAHint) {
+  ParsedInput a = dat("5 0 0 4 0 4 4 0 4 0 0", "closed.dat");
+  Result<PolygonSet> s = to_polygon_set(a, choose_grid({&a}, {}).value());
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::ZeroLengthEdge);
+  EXPECT_TRUE(has(s.error().message, ".dat rings are not closed")) << s.error().message;
+  ParsedInput middle = dat("5 0 0 4 0 4 0 4 4 0 4", "middle.dat");  // a zero-length edge elsewhere
+  Result<PolygonSet> t = to_polygon_set(middle, choose_grid({&middle}, {}).value());
+  ASSERT_FALSE(t.ok());
+  EXPECT_FALSE(has(t.error().message, "not closed")) << t.error().message;
+}
+
+TEST(GridChoose, SnapHintOnlyWhenACoarserGridFits) {
+  ParsedInput fine = dat("3 0 0 2147483.6475 0 0 1");  // exact at 10^4, too large there; fits at 10^2
+  Result<GridMapping> m = choose_grid({&fine}, {});
+  ASSERT_FALSE(m.ok());
+  EXPECT_TRUE(has(m.error().message, "--snap would round to a coarser grid")) << m.error().message;
+  ParsedInput huge = dat("3 0 0 3000000000.5 0 0 1");  // too large at every scale
+  Result<GridMapping> h = choose_grid({&huge}, {});
+  ASSERT_FALSE(h.ok());
+  EXPECT_FALSE(has(h.error().message, "--snap")) << h.error().message;
+  EXPECT_TRUE(has(h.error().message, "even unscaled")) << h.error().message;
+}
+
 }  // namespace
 }  // namespace msum

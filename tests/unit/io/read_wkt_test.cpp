@@ -50,13 +50,29 @@ TEST(ReadWkt, EmptyGeometry) {
   EXPECT_EQ(in.error().code, ErrorCode::EmptyRing);
 }
 
-TEST(ReadWkt, UnclosedRing) {
-  Result<ParsedInput> in = parse_polygon_file(kData + "/bad/unclosed-ring.wkt");
-  ASSERT_FALSE(in.ok());
-  EXPECT_EQ(in.error().code, ErrorCode::Syntax);
-  EXPECT_EQ(in.error().ring, 0);
-  EXPECT_TRUE(has(in.error().describe(), "unclosed-ring.wkt: polygon 0, ring 0, vertex 3: ring 0 is not closed"))
-      << in.error().describe();
+TEST(ReadWkt, UnclosedRingIsClosedWithANote) {
+  Result<ParsedInput> in = parse_polygon_file(kData + "/lenient/unclosed-ring.wkt");
+  ASSERT_TRUE(in.ok()) << in.error().describe();
+  ASSERT_EQ(in.value().polygons.size(), 1u);
+  EXPECT_EQ(in.value().polygons[0][0].size(), 4u);  // nothing dropped: the closing edge is implied
+  ASSERT_EQ(in.value().notes.size(), 1u);
+  EXPECT_TRUE(has(in.value().notes[0], "unclosed-ring.wkt: polygon 0, ring 0: ring 0 is not closed"))
+      << in.value().notes[0];
+}
+
+TEST(ReadWkt, ClosedRingsGiveNoNote) {
+  Result<ParsedInput> in = wkt("POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 2, 2 2, 1 1))");
+  ASSERT_TRUE(in.ok());
+  EXPECT_TRUE(in.value().notes.empty());
+  EXPECT_EQ(in.value().format, ".wkt");
+}
+
+TEST(ReadWkt, UnclosedHoleIsNamed) {
+  Result<ParsedInput> in = wkt("MULTIPOLYGON (((0 0, 4 0, 4 4, 0 4, 0 0)), ((10 0, 14 0, 14 4, 10 0), (11 1, 12 1, 12 2)))");
+  ASSERT_TRUE(in.ok());
+  ASSERT_EQ(in.value().notes.size(), 1u);
+  EXPECT_TRUE(has(in.value().notes[0], "polygon 1, ring 1: ring 1 is not closed")) << in.value().notes[0];
+  EXPECT_EQ(in.value().polygons[1][1].size(), 3u);
 }
 
 TEST(ReadWkt, MissingCommaNamesThePlace) {

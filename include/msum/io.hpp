@@ -18,6 +18,10 @@ namespace msum {
 struct ParsedInput {
   std::string file;  ///< the file as given, with its ":K" selector if any (names it in errors)
   std::vector<std::vector<RatRing>> polygons;
+  std::string format;  ///< the reader that read it: ".dat", ".wkt" or ".geojson"
+  /// What the reader repaired and the user should hear about, one sentence each, located like an
+  /// error ("a.wkt: polygon 0, ring 1: ..."); the CLI prints them on stderr as notes.
+  std::vector<std::string> notes;
 };
 
 struct ParseOptions {
@@ -27,7 +31,9 @@ struct ParseOptions {
 /// Reads a polygon file; the format comes from the extension (.dat, .wkt, .geojson, .json).
 /// "FILE:1" / "FILE:2" select the first / second polygon of a two-polygon .dat file (CGAL's
 /// bench files). Coordinates are read exactly (integers, p/q, decimals; never via double).
-/// Errors: ErrorCode::Syntax (with file and, where known, line/ring/vertex in the message).
+/// Errors: ErrorCode::Io when the file cannot be opened or read; ErrorCode::Syntax (with file and,
+/// where known, line/ring/vertex in the message). A WKT ring that does not repeat its first vertex
+/// is closed, with a note; GeoJSON rings must be closed (RFC 7946).
 Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptions& options = {});
 /// The same from text already in memory (`format_hint` is an extension such as ".wkt").
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,
@@ -74,8 +80,13 @@ Result<Format> parse_format(std::string_view name);  ///< "dat", "wkt", "geojson
 /// Count of polygons, then each as outer ring (n, then n "x y" lines, exact p/q), hole count,
 /// and each hole the same way.
 std::string write_dat(const std::vector<RatPolygonWithHoles>& polygons);
-std::string write_wkt(const std::vector<RatPolygonWithHoles>& polygons);       ///< MULTIPOLYGON, doubles
-std::string write_geojson(const std::vector<RatPolygonWithHoles>& polygons);   ///< doubles, for viewing
+/// MULTIPOLYGON, doubles. With `tight` (even an empty one): GEOMETRYCOLLECTION (MULTIPOLYGON (...),
+/// POINT (x y)..., LINESTRING (x1 y1, x2 y2)...), points first, each in the tight set's order.
+std::string write_wkt(const std::vector<RatPolygonWithHoles>& polygons, const TightSet* tight = nullptr);
+/// A FeatureCollection whose first feature is the MultiPolygon, doubles, for viewing. With `tight`,
+/// then one Point feature per tight point and one LineString per tight segment, each with
+/// properties {"msum:tight": true}.
+std::string write_geojson(const std::vector<RatPolygonWithHoles>& polygons, const TightSet* tight = nullptr);
 /// Exact JSON: {"polygons":[{"outer":[["x","y"],...],"holes":[...]}], "area":"p/q",
 /// "tight":{"points":[["x","y"],...],"segments":[[["x","y"],["x","y"]],...]}, "stats":{...}} with
 /// coordinates as exact strings such as "7/2"; "tight" only when given.
@@ -99,6 +110,7 @@ struct SvgScene {
   std::vector<ConvexPiece> pieces_p, pieces_q;
   std::vector<RatPolygonWithHoles> sum;
   std::vector<std::pair<RatPoint, RatPoint>> arrangement_edges;
+  TightSet tight;  ///< drawn over the sum: points as dots, segments as thick lines
 };
 std::string write_svg(const SvgScene& scene);
 

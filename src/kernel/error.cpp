@@ -18,6 +18,7 @@ const char* to_string(ErrorCode code) {
     case ErrorCode::OutOfRange: return "out-of-range";
     case ErrorCode::Inexact: return "inexact";
     case ErrorCode::Unsupported: return "unsupported";
+    case ErrorCode::Io: return "io";
   }
   return "unknown";
 }

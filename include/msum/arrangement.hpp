@@ -41,11 +41,19 @@ struct MapLocation {
   std::uint32_t index = 0;  ///< vertex, edge (halfedges 2e, 2e+1) or face (0 = unbounded)
 };
 
+/// How the planar map finds the pairs of segments to test for intersection.
+enum class PairSearch {
+  Auto,     ///< the cheaper of the two by a cost estimate (split_segments.cpp, use_sweep)
+  BoxScan,  ///< sort by left end, test every pair whose bounding boxes overlap
+  Sweep,    ///< Bentley-Ottmann: O((n + k) log n) for k pairs that meet
+};
+
 struct PlanarMapOptions {
   std::uint32_t labels = 1;  ///< labels are 0 .. labels - 1
   /// Drop edges where every label's multiplicities cancel (forward = backward): they separate
   /// faces with equal windings. Unions use it; the tight set needs them kept.
   bool drop_cancelled = false;
+  PairSearch pair_search = PairSearch::Auto;
 };
 
 /// The arrangement of labelled weighted segments as a doubly connected edge list.

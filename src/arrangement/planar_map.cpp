@@ -40,7 +40,7 @@ PlanarMap::PlanarMap(const std::vector<WeightedSegment>& segments, Options optio
     indexed.push_back({k, k + 1, s.weight, s.label});
   }
   labels_ = options.labels;
-  build(detail::split_segments(std::move(pool), indexed, options.labels, options.drop_cancelled));
+  build(detail::split_segments(std::move(pool), indexed, options));
 }
 
 PlanarMap::PlanarMap(const std::vector<const std::vector<RatPoint>*>& rings, bool keep_cancelled) {
@@ -58,7 +58,7 @@ PlanarMap::PlanarMap(const std::vector<const std::vector<RatPoint>*>& rings, boo
       indexed.push_back({first + i, first + (i + 1) % n, 1, 0});
     }
   }
-  build(detail::split_segments(std::move(pool), indexed, 1, !keep_cancelled));
+  build(detail::split_segments(std::move(pool), indexed, PlanarMapOptions{1, !keep_cancelled}));
 }
 
 PlanarMap::PlanarMap(const std::vector<SupportedSegment>& segments, const std::vector<RatPoint>& line_points,
@@ -74,7 +74,7 @@ PlanarMap::PlanarMap(const std::vector<SupportedSegment>& segments, const std::v
     indexed.push_back({k, k + 1, s.weight, s.label, s.line0, s.line1});
   }
   labels_ = options.labels;
-  build(detail::split_segments(std::move(pool), indexed, options.labels, options.drop_cancelled, &line_points));
+  build(detail::split_segments(std::move(pool), indexed, options, &line_points));
 }
 
 PlanarMap::PlanarMap(detail::SplitResult&& split, Options options) {
@@ -101,8 +101,8 @@ PlanarMap PlanarMap::overlay(const PlanarMap& a, const PlanarMap& b, bool drop_c
   add(a, 0, 0);
   add(b, offset, a.labels_);
   const std::uint32_t labels = a.labels_ + b.labels_;
-  return PlanarMap(detail::split_segments(std::move(pool), indexed, labels, drop_cancelled),
-                   Options{labels, drop_cancelled});
+  const Options options{labels, drop_cancelled};
+  return PlanarMap(detail::split_segments(std::move(pool), indexed, options), options);
 }
 
 std::vector<std::uint32_t> PlanarMap::outgoing(std::uint32_t v) const {

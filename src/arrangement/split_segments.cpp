@@ -17,6 +17,7 @@
 #include <numeric>
 
 #include "arrangement/split_segments.hpp"
+#include "arrangement/sweep_pairs.hpp"
 #include "msum/error.hpp"
 
 namespace msum::detail {
@@ -36,10 +37,41 @@ struct Seg {
 double down(double v) { return v - std::fabs(v) * 0x1p-49 - 0x1p-1000; }
 double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 
+// Chooses the candidate-pair search. The box scan costs about 1.5 ns per pair of segments whose
+// x ranges overlap (X) plus 20 ns per pair whose boxes overlap (B); the Bentley-Ottmann sweep
+// (sweep_pairs.cpp) about 30 ns per (n + k) log2 n, k <= B the pairs that meet (measured by
+// msum_sweep_bench on long parallel segments, a fan, short random segments and a grid). X is
+// counted exactly by binary search over the sorted left ends; B is estimated from 64 evenly
+// spaced segments. Many long segments whose boxes overlap little (nearly parallel edges) choose
+// the sweep; everyday inputs (short edges, or many crossings) keep the box scan.
+bool use_sweep(const std::vector<Seg>& segs) {
+  const std::size_t n = segs.size();
+  if (n < 256) return false;
+  std::vector<double> left(n);
+  for (std::size_t i = 0; i < n; ++i) left[i] = segs[i].xlo;
+  double x_pairs = 0, sampled_x = 0, sampled_box = 0;
+  const std::size_t step = std::max<std::size_t>(1, n / 64);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto end = static_cast<std::size_t>(std::upper_bound(left.begin(), left.end(), segs[i].xhi) - left.begin());
+    const double overlaps = static_cast<double>(end - i - 1);
+    x_pairs += overlaps;
+    if (i % step != 0) continue;
+    sampled_x += overlaps;
+    for (std::size_t j = i + 1; j < end; ++j) sampled_box += !(segs[j].ylo > segs[i].yhi || segs[j].yhi < segs[i].ylo);
+  }
+  if (x_pairs < 64.0 * static_cast<double>(n)) return false;  // the scan is near linear already
+  const double box_pairs = sampled_x > 0 ? x_pairs * (sampled_box / sampled_x) : 0;
+  const double scan_cost = 1.5 * x_pairs + 20 * box_pairs;
+  const double sweep_cost = 30 * (static_cast<double>(n) + box_pairs) * std::log2(static_cast<double>(n));
+  return sweep_cost < scan_cost;
+}
+
 }  // namespace
 
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input,
-                           std::uint32_t labels, bool drop_cancelled, const std::vector<RatPoint>* lines) {
+                           const PlanarMapOptions& options, const std::vector<RatPoint>* lines) {
+  const std::uint32_t labels = options.labels;
+  const bool drop_cancelled = options.drop_cancelled;
   // A segment's line points: in `lines` when given (they are no vertices), else in the pool.
   auto line_point = [&](std::uint32_t i) -> const RatPoint& { return lines ? (*lines)[i] : pool[i]; };
   SplitResult out;
@@ -80,60 +112,73 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
 
   // (segment, pool index) of every split point found on a segment's interior or ends.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> splits;
-  for (std::uint32_t i = 0; i < segs.size(); ++i) {
+  auto test_pair = [&](std::uint32_t i, std::uint32_t j) {
     const Seg& si = segs[i];
-    for (std::uint32_t j = i + 1; j < segs.size(); ++j) {
-      const Seg& sj = segs[j];
-      if (sj.xlo > si.xhi) break;
-      if (sj.ylo > si.yhi || sj.yhi < si.ylo) continue;
-      ++out.candidate_pairs;
-      if (si.a == sj.a || si.a == sj.b || si.b == sj.a || si.b == sj.b) {
-        // A shared endpoint (consecutive ring edges): they meet only there unless collinear and
-        // pointing the same way, and then the nearer far end cuts the longer one.
-        const std::uint32_t shared = (si.a == sj.a || si.a == sj.b) ? si.a : si.b;
-        const std::uint32_t p = shared == si.a ? si.b : si.a;
-        const std::uint32_t q = shared == sj.a ? sj.b : sj.a;
-        if (p == q) continue;  // the same segment twice: merged later
-        const RatPoint &ps = pool[shared], &pp = pool[p], &pq = pool[q];
-        if (orientation(line_point(si.l0), line_point(si.l1), pq) != Sign::Zero || dot_sign(ps, pp, pq) != Sign::Positive) continue;
-        // Both run from the shared end in one direction: the lexicographic order along it.
-        const bool increasing = shared == si.a;  // from the smaller end towards larger points
-        const bool p_nearer = (compare_xy(pp, pq) == Sign::Negative) == increasing;
-        if (p_nearer) {
-          splits.emplace_back(j, p);
-        } else {
-          splits.emplace_back(i, q);
-        }
-        continue;
+    const Seg& sj = segs[j];
+    ++out.candidate_pairs;
+    if (si.a == sj.a || si.a == sj.b || si.b == sj.a || si.b == sj.b) {
+      // A shared endpoint (consecutive ring edges): they meet only there unless collinear and
+      // pointing the same way, and then the nearer far end cuts the longer one.
+      const std::uint32_t shared = (si.a == sj.a || si.a == sj.b) ? si.a : si.b;
+      const std::uint32_t p = shared == si.a ? si.b : si.a;
+      const std::uint32_t q = shared == sj.a ? sj.b : sj.a;
+      if (p == q) return;  // the same segment twice: merged later
+      const RatPoint &ps = pool[shared], &pp = pool[p], &pq = pool[q];
+      if (orientation(line_point(si.l0), line_point(si.l1), pq) != Sign::Zero || dot_sign(ps, pp, pq) != Sign::Positive) return;
+      // Both run from the shared end in one direction: the lexicographic order along it.
+      const bool increasing = shared == si.a;  // from the smaller end towards larger points
+      const bool p_nearer = (compare_xy(pp, pq) == Sign::Negative) == increasing;
+      if (p_nearer) {
+        splits.emplace_back(j, p);
+      } else {
+        splits.emplace_back(i, q);
       }
-      const RatPoint &a = pool[si.a], &b = pool[si.b], &c = pool[sj.a], &d = pool[sj.b];
-      const RatPoint &la0 = line_point(si.l0), &la1 = line_point(si.l1), &lc0 = line_point(sj.l0), &lc1 = line_point(sj.l1);
-      const Sign o1 = orientation(la0, la1, c), o2 = orientation(la0, la1, d);
-      if (o1 != Sign::Zero && o1 == o2) continue;
-      const Sign o3 = orientation(lc0, lc1, a), o4 = orientation(lc0, lc1, b);
-      if (o3 != Sign::Zero && o3 == o4) continue;
-      if (o1 == Sign::Zero && o2 == Sign::Zero) {
-        // Collinear: each segment is cut by the other's endpoints that lie inside it.
-        if (compare_xy(c, b) == Sign::Positive || compare_xy(a, d) == Sign::Positive) continue;
-        if (compare_xy(a, c) == Sign::Negative && compare_xy(c, b) == Sign::Negative) splits.emplace_back(i, sj.a);
-        if (compare_xy(a, d) == Sign::Negative && compare_xy(d, b) == Sign::Negative) splits.emplace_back(i, sj.b);
-        if (compare_xy(c, a) == Sign::Negative && compare_xy(a, d) == Sign::Negative) splits.emplace_back(j, si.a);
-        if (compare_xy(c, b) == Sign::Negative && compare_xy(b, d) == Sign::Negative) splits.emplace_back(j, si.b);
-        continue;
+      return;
+    }
+    const RatPoint &a = pool[si.a], &b = pool[si.b], &c = pool[sj.a], &d = pool[sj.b];
+    const RatPoint &la0 = line_point(si.l0), &la1 = line_point(si.l1), &lc0 = line_point(sj.l0), &lc1 = line_point(sj.l1);
+    const Sign o1 = orientation(la0, la1, c), o2 = orientation(la0, la1, d);
+    if (o1 != Sign::Zero && o1 == o2) return;
+    const Sign o3 = orientation(lc0, lc1, a), o4 = orientation(lc0, lc1, b);
+    if (o3 != Sign::Zero && o3 == o4) return;
+    if (o1 == Sign::Zero && o2 == Sign::Zero) {
+      // Collinear: each segment is cut by the other's endpoints that lie inside it.
+      if (compare_xy(c, b) == Sign::Positive || compare_xy(a, d) == Sign::Positive) return;
+      if (compare_xy(a, c) == Sign::Negative && compare_xy(c, b) == Sign::Negative) splits.emplace_back(i, sj.a);
+      if (compare_xy(a, d) == Sign::Negative && compare_xy(d, b) == Sign::Negative) splits.emplace_back(i, sj.b);
+      if (compare_xy(c, a) == Sign::Negative && compare_xy(a, d) == Sign::Negative) splits.emplace_back(j, si.a);
+      if (compare_xy(c, b) == Sign::Negative && compare_xy(b, d) == Sign::Negative) splits.emplace_back(j, si.b);
+      return;
+    }
+    if (o1 == Sign::Zero || o2 == Sign::Zero || o3 == Sign::Zero || o4 == Sign::Zero) {
+      // They meet at an endpoint of one of them (shared endpoint or T-junction).
+      if (o1 == Sign::Zero) splits.emplace_back(i, sj.a);
+      if (o2 == Sign::Zero) splits.emplace_back(i, sj.b);
+      if (o3 == Sign::Zero) splits.emplace_back(j, si.a);
+      if (o4 == Sign::Zero) splits.emplace_back(j, si.b);
+      return;
+    }
+    ++out.crossings;
+    const auto p = static_cast<std::uint32_t>(pool.size());
+    pool.push_back(line_intersection(la0, la1, lc0, lc1));
+    splits.emplace_back(i, p);
+    splits.emplace_back(j, p);
+  };
+  const bool sweep_pairs = options.pair_search == PairSearch::Sweep ||
+                           (options.pair_search == PairSearch::Auto && use_sweep(segs));
+  if (sweep_pairs) {
+    std::vector<SweepSegment> sweep(segs.size());
+    for (std::size_t i = 0; i < segs.size(); ++i) sweep[i] = {segs[i].a, segs[i].b};
+    for (const auto& [i, j] : intersecting_pairs(pool, sweep)) test_pair(i, j);
+  } else {
+    for (std::uint32_t i = 0; i < segs.size(); ++i) {
+      const Seg& si = segs[i];
+      for (std::uint32_t j = i + 1; j < segs.size(); ++j) {
+        const Seg& sj = segs[j];
+        if (sj.xlo > si.xhi) break;
+        if (sj.ylo > si.yhi || sj.yhi < si.ylo) continue;
+        test_pair(i, j);
       }
-      if (o1 == Sign::Zero || o2 == Sign::Zero || o3 == Sign::Zero || o4 == Sign::Zero) {
-        // They meet at an endpoint of one of them (shared endpoint or T-junction).
-        if (o1 == Sign::Zero) splits.emplace_back(i, sj.a);
-        if (o2 == Sign::Zero) splits.emplace_back(i, sj.b);
-        if (o3 == Sign::Zero) splits.emplace_back(j, si.a);
-        if (o4 == Sign::Zero) splits.emplace_back(j, si.b);
-        continue;
-      }
-      ++out.crossings;
-      const auto p = static_cast<std::uint32_t>(pool.size());
-      pool.push_back(line_intersection(la0, la1, lc0, lc1));
-      splits.emplace_back(i, p);
-      splits.emplace_back(j, p);
     }
   }
 

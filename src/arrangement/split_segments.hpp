@@ -39,13 +39,13 @@ struct IndexedSegment {
   std::uint32_t line0 = kSameLine, line1 = kSameLine;
 };
 
-/// Finds every intersection among the segments (bounding-box sweep over x, then exact tests),
+/// Finds every intersection among the segments (box scan or Bentley-Ottmann sweep, then exact tests),
 /// splits the segments there and merges overlapping pieces, adding up each label's
 /// multiplicities per direction. With `drop_cancelled`, pieces whose multiplicities cancel for
 /// every label are dropped. `pool` holds the endpoints (it is consumed; repeats are allowed).
 /// With `lines`, every segment's line0 and line1 index that array instead of the pool (its points
 /// do not become vertices).
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& segments,
-                           std::uint32_t labels, bool drop_cancelled, const std::vector<RatPoint>* lines = nullptr);
+                           const PlanarMapOptions& options, const std::vector<RatPoint>* lines = nullptr);
 
 }  // namespace msum::detail

@@ -131,3 +131,43 @@ TEST(PlanarMap, RandomSegmentsOnASmallGridKeepTheInvariants) {
 
 }  // namespace
 }  // namespace msum
+
+namespace msum {
+namespace {
+
+// Vertices, edges with their multiplicities, and faces' windings, as text: equal maps print equally.
+std::string describe(const PlanarMap& m) {
+  std::string out;
+  for (const RatPoint& v : m.vertices()) out += v.to_string() + ";";
+  out += "|";
+  for (std::uint32_t e = 0; e < m.edge_count(); ++e) {
+    out += std::to_string(m.halfedges()[2 * e].origin) + "-" + std::to_string(m.halfedges()[2 * e + 1].origin);
+    for (std::uint32_t l = 0; l < m.label_count(); ++l)
+      out += ":" + std::to_string(m.forward(e, l)) + "/" + std::to_string(m.backward(e, l));
+    out += ";";
+  }
+  out += "|" + std::to_string(m.faces().size());
+  return out;
+}
+
+TEST(PlanarMap, BoxScanAndSweepBuildTheSameMap) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::vector<WeightedSegment> s;
+    // Long nearly parallel segments, a fan, and random short ones on a coarse grid (degenerate).
+    for (int i = 0; i < 40; ++i) s.push_back({Point{0, 100 * i}, Point{100000, 100 * i + 99}, 1, 0});
+    for (int i = 0; i < 30; ++i) s.push_back({Point{50000, 2000}, Point{static_cast<Coord>(rng() % 100000), static_cast<Coord>(rng() % 4000)}, 1, 1});
+    for (int i = 0; i < 60; ++i) {
+      const Point p{static_cast<Coord>(rng() % 8) * 12500, static_cast<Coord>(rng() % 8) * 500};
+      const Point q{p.x + static_cast<Coord>(rng() % 3) * 12500, p.y + static_cast<Coord>(rng() % 3) * 500};
+      if (!(p == q)) s.push_back({p, q, 1, 1});
+    }
+    const PlanarMap scan(s, PlanarMapOptions{2, false, PairSearch::BoxScan});
+    const PlanarMap sweep(s, PlanarMapOptions{2, false, PairSearch::Sweep});
+    ASSERT_EQ(describe(scan), describe(sweep)) << "seed " << seed;
+    EXPECT_LE(sweep.candidate_pairs(), scan.candidate_pairs()) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace msum

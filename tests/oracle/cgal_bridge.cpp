@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
-// The only CGAL translation unit: builds Epeck polygons, runs minkowski_sum_2, converts exactly.
+// The only CGAL translation unit: builds Epeck polygons, runs minkowski_sum_2 and the Boolean
+// operations of Polygon_set_2, converts exactly.
 //
 // CGAL is used through its public API only (it is GPL; nothing here is copied from it).
 #include "oracle/cgal_bridge.hpp"
 
+#include "support/boolean_oracle.hpp"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_convex_decomposition_2.h>
+#include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_triangulation_decomposition_2.h>
 #include <CGAL/Polygon_vertical_decomposition_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
@@ -22,12 +26,17 @@ using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using CPoint = Kernel::Point_2;
 using CPolygon = CGAL::Polygon_2<Kernel>;
 using CPwh = CGAL::Polygon_with_holes_2<Kernel>;
+using CPolygonSet = CGAL::Polygon_set_2<Kernel>;
 using Exact = std::remove_cv_t<std::remove_reference_t<decltype(CGAL::exact(std::declval<Kernel::FT>()))>>;
 
 struct CgalPolygon::Impl {
   CPolygon outer;
   CPwh pwh;
   bool holes = false;
+};
+
+struct CgalPolygonSet::Impl {
+  std::vector<CPwh> members;
 };
 
 namespace {
@@ -44,6 +53,35 @@ mpq_class to_mpq(const E& e) {
     // boost::multiprecision::mpq_rational (gmp_rational backend).
     return mpq_class(e.backend().data());
   }
+}
+
+/// CGAL's exact field type from an exact rational (the inverse of to_mpq).
+template <class E>
+E from_mpq(const mpq_class& q) {
+  if constexpr (std::is_same_v<E, mpq_class>) {
+    return q;
+  } else if constexpr (std::is_same_v<E, CGAL::Gmpq>) {
+    return CGAL::Gmpq(q.get_mpq_t());
+  } else {
+    return E(q.get_mpq_t());
+  }
+}
+
+CPolygon to_cgal(const RatRing& ring, bool counter_clockwise) {
+  CPolygon poly;
+  for (const RatPoint& p : ring) poly.push_back(CPoint(Kernel::FT(from_mpq<Exact>(p.x())), Kernel::FT(from_mpq<Exact>(p.y()))));
+  if (poly.is_counterclockwise_oriented() != counter_clockwise) poly.reverse_orientation();
+  return poly;
+}
+
+/// CGAL's ring as it is (Polygon_set_2 gives outer boundaries counter-clockwise, holes clockwise;
+/// an outer boundary may touch itself at vertices).
+QRing from_cgal_as_is(const CPolygon& poly) {
+  QRing ring;
+  ring.reserve(poly.size());
+  for (auto it = poly.vertices_begin(); it != poly.vertices_end(); ++it)
+    ring.push_back({to_mpq(CGAL::exact(it->x())), to_mpq(CGAL::exact(it->y()))});
+  return ring;
 }
 
 CPolygon to_cgal(const Ring& ring, bool counter_clockwise) {
@@ -106,6 +144,34 @@ CPwh run(const CgalPolygon::Impl& p, const CgalPolygon::Impl& q, CgalMethod meth
       return by_decomposition<CGAL::Hertel_Mehlhorn_convex_decomposition_2<Kernel>, false>(p, q, false);
   }
   throw InternalError("unknown CGAL method");
+}
+
+template <class RingT>
+CPwh pwh_of(const std::vector<RingT>& rings) {
+  MSUM_CHECK(!rings.empty());
+  const CPolygon outer = to_cgal(rings[0], true);
+  std::vector<CPolygon> holes;
+  for (std::size_t i = 1; i < rings.size(); ++i) holes.push_back(to_cgal(rings[i], false));
+  return CPwh(outer, holes.begin(), holes.end());
+}
+
+/// The union of the members as a Polygon_set_2 (one member is inserted as it is).
+CPolygonSet build_set(const std::vector<CPwh>& members) {
+  if (members.empty()) return CPolygonSet();
+  if (members.size() == 1) return CPolygonSet(members[0]);
+  CPolygonSet s;
+  s.join(members.begin(), members.end());
+  return s;
+}
+
+void apply(CPolygonSet& a, const CPolygonSet& b, BooleanOp op) {
+  switch (op) {
+    case BooleanOp::Union: a.join(b); return;
+    case BooleanOp::Intersection: a.intersection(b); return;
+    case BooleanOp::Difference: a.difference(b); return;
+    case BooleanOp::SymmetricDifference: a.symmetric_difference(b); return;
+  }
+  throw InternalError("unknown Boolean operation");
 }
 
 }  // namespace
@@ -177,6 +243,68 @@ CgalSum cgal_minkowski_sum(const CgalPolygon& p, const CgalPolygon& q, CgalMetho
     out.ok = true;
   } catch (const std::exception& e) {
     out.error = std::string(to_string(method)) + " threw: " + e.what();
+  }
+  return out;
+}
+
+CgalPolygonSet::CgalPolygonSet() : impl_(std::make_unique<Impl>()) {}
+
+CgalPolygonSet::CgalPolygonSet(const std::vector<std::vector<Ring>>& polygons) : CgalPolygonSet() {
+  for (const std::vector<Ring>& rings : polygons) impl_->members.push_back(pwh_of(rings));
+}
+
+CgalPolygonSet::CgalPolygonSet(const PolygonSet& set) : CgalPolygonSet() {
+  for (const PolygonWithHoles& p : set.polygons()) {
+    std::vector<Ring> rings{p.outer().vertices()};
+    for (const Polygon& h : p.holes()) rings.push_back(h.vertices());
+    impl_->members.push_back(pwh_of(rings));
+  }
+}
+
+CgalPolygonSet::CgalPolygonSet(const std::vector<RatPolygonWithHoles>& polygons) : CgalPolygonSet() {
+  for (const RatPolygonWithHoles& p : polygons) {
+    std::vector<RatRing> rings{p.outer};
+    rings.insert(rings.end(), p.holes.begin(), p.holes.end());
+    impl_->members.push_back(pwh_of(rings));
+  }
+}
+
+CgalPolygonSet::~CgalPolygonSet() = default;
+CgalPolygonSet::CgalPolygonSet(const CgalPolygonSet& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+CgalPolygonSet& CgalPolygonSet::operator=(const CgalPolygonSet& other) {
+  impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+std::size_t CgalPolygonSet::size() const { return impl_->members.size(); }
+
+CgalBoolean cgal_boolean(const CgalPolygonSet& a, const CgalPolygonSet& b, BooleanOp op, bool convert) {
+  CgalBoolean out;
+  try {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    CPolygonSet sa = build_set(a.impl().members);
+    const CPolygonSet sb = build_set(b.impl().members);
+    const auto t1 = Clock::now();
+    apply(sa, sb, op);
+    std::vector<CPwh> result;
+    sa.polygons_with_holes(std::back_inserter(result));
+    const auto t2 = Clock::now();
+    out.ms = std::chrono::duration<double, std::milli>(t2 - t0).count();
+    out.ms_op = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    out.cgal_polygons = result.size();
+    for (const CPwh& p : result) {
+      if (p.is_unbounded()) throw std::runtime_error("an unbounded result polygon");
+      out.holes += p.number_of_holes();
+      out.vertices += p.outer_boundary().size();
+      for (auto h = p.holes_begin(); h != p.holes_end(); ++h) out.vertices += h->size();
+      if (!convert) continue;
+      out.region.push_back(from_cgal_as_is(p.outer_boundary()));
+      for (auto h = p.holes_begin(); h != p.holes_end(); ++h) out.region.push_back(from_cgal_as_is(*h));
+    }
+    if (convert) out.polygons = canonical_polygons(out.region);
+    out.ok = true;
+  } catch (const std::exception& e) {
+    out.error = std::string("CGAL ") + op_name(op) + " threw: " + e.what();
   }
   return out;
 }

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: Apache-2.0
+// Test-only exact checks of Boolean operations (bare GMP over exact_region.hpp).
+#include "support/boolean_oracle.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+namespace msum::oracle {
+namespace {
+
+int orient(const QPoint& a, const QPoint& b, const QPoint& c) {
+  return sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+}
+
+std::string approx(const mpq_class& v) {
+  std::ostringstream out;
+  out.precision(12);
+  out << v.get_d();
+  return out.str();
+}
+
+/// Cuts a ring at its repeated vertices into loops without repeated vertices: walking the ring,
+/// a vertex already on the stack closes the loop from its earlier occurrence.
+void cut_at_repeats(const QRing& ring, std::vector<QRing>* loops) {
+  QRing stack;
+  std::map<QPoint, std::size_t> where;  // vertex -> index on the stack
+  for (const QPoint& p : ring) {
+    auto it = where.find(p);
+    if (it == where.end()) {
+      where.emplace(p, stack.size());
+      stack.push_back(p);
+      continue;
+    }
+    // The loop stack[i..] closes at p; p itself stays on the stack.
+    const std::size_t i = it->second;
+    QRing loop(stack.begin() + static_cast<std::ptrdiff_t>(i), stack.end());
+    for (std::size_t k = i + 1; k < stack.size(); ++k) where.erase(stack[k]);
+    stack.resize(i + 1);
+    if (loop.size() >= 3) loops->push_back(std::move(loop));
+  }
+  if (stack.size() >= 3) loops->push_back(std::move(stack));
+}
+
+RatRing rat_ring(const QRing& r) {
+  RatRing out;
+  out.reserve(r.size());
+  for (const QPoint& p : r) out.emplace_back(p.x, p.y);
+  return out;
+}
+
+}  // namespace
+
+const char* op_name(BooleanOp op) {
+  switch (op) {
+    case BooleanOp::Union: return "union";
+    case BooleanOp::Intersection: return "intersection";
+    case BooleanOp::Difference: return "difference";
+    case BooleanOp::SymmetricDifference: return "xor";
+  }
+  return "?";
+}
+
+std::optional<bool> in_boolean(const QRegion& a, const QRegion& b, BooleanOp op, const QPoint& z) {
+  const Where wa = locate(a, z), wb = locate(b, z);
+  if (wa == Where::Boundary || wb == Where::Boundary) return std::nullopt;
+  const bool ia = wa == Where::Inside, ib = wb == Where::Inside;
+  switch (op) {
+    case BooleanOp::Union: return ia || ib;
+    case BooleanOp::Intersection: return ia && ib;
+    case BooleanOp::Difference: return ia && !ib;
+    case BooleanOp::SymmetricDifference: return ia != ib;
+  }
+  return std::nullopt;
+}
+
+Adjudication adjudicate_boolean(const QRegion& a, const QRegion& b, BooleanOp op, const QRegion& x,
+                                const QRegion& y, const BoundarySegment& s, const std::string& name_x,
+                                const std::string& name_y) {
+  Adjudication verdict;
+  std::ostringstream out;
+  const QPoint mid = s.at((s.t0 + s.t1) / 2);
+  const mpq_class norm2 = mpq_class(s.dx * s.dx + s.dy * s.dy);
+  int decided = 0;
+  for (int k : {10, 20, 30}) {
+    mpq_class f = 1;
+    f /= mpq_class(mpz_class(1) << k);
+    // (t1 - t0) / |d| is the length; the left normal (-dy, dx) has length |d|.
+    const mpq_class scale = (s.t1 - s.t0) * f / norm2;
+    for (int side : {+1, -1}) {
+      const QPoint z{mid.x - side * scale * s.dy, mid.y + side * scale * s.dx};
+      const std::optional<bool> truth = in_boolean(a, b, op, z);
+      const Where lx = locate(x, z), ly = locate(y, z);
+      out << "  probe " << (side > 0 ? "left" : "right") << " by 2^-" << k << " of the length at ~(" << approx(z.x)
+          << ", " << approx(z.y) << "): truth ";
+      if (!truth || lx == Where::Boundary || ly == Where::Boundary) {
+        out << "undecided (on a boundary)\n";
+        continue;
+      }
+      ++decided;
+      const bool in_x = lx == Where::Inside, in_y = ly == Where::Inside;
+      verdict.a_right = verdict.a_right && in_x == *truth;
+      verdict.b_right = verdict.b_right && in_y == *truth;
+      out << (*truth ? "in" : "out") << ", " << name_x << " " << (in_x ? "in" : "out") << ", " << name_y << " "
+          << (in_y ? "in" : "out") << "\n";
+    }
+  }
+  if (decided == 0) verdict.a_right = verdict.b_right = false;
+  out << "  verdict: " << name_x << (verdict.a_right ? " right" : " WRONG") << ", " << name_y
+      << (verdict.b_right ? " right" : " WRONG") << (decided == 0 ? " (no probe decided)" : "") << "\n";
+  verdict.report = out.str();
+  return verdict;
+}
+
+std::vector<RatPolygonWithHoles> canonical_polygons(const QRegion& rings) {
+  std::vector<QRing> loops;
+  for (const QRing& r : rings) cut_at_repeats(r, &loops);
+  std::vector<QRing> outers, holes;
+  std::vector<mpq_class> outer_area;
+  for (QRing& l : loops) {
+    const mpq_class a = twice_area(l);
+    if (a > 0) {
+      outer_area.push_back(a);
+      outers.push_back(std::move(l));
+    } else if (a < 0) {
+      holes.push_back(std::move(l));
+    }
+  }
+  std::vector<RatPolygonWithHoles> out(outers.size());
+  for (std::size_t i = 0; i < outers.size(); ++i) out[i].outer = rat_ring(outers[i]);
+  for (const QRing& h : holes) {
+    // The midpoint of a hole edge lies on no other loop (loops meet only at shared vertices and
+    // never share an edge), so it is strictly inside or outside each outer ring.
+    const QPoint m{(h[0].x + h[1].x) / 2, (h[0].y + h[1].y) / 2};
+    std::size_t best = outers.size();
+    for (std::size_t i = 0; i < outers.size(); ++i) {
+      if (best < outers.size() && outer_area[i] >= outer_area[best]) continue;
+      if (locate(QRegion{outers[i]}, m) == Where::Inside) best = i;
+    }
+    if (best == outers.size()) throw std::runtime_error("canonical_polygons: a hole outside every outer ring");
+    out[best].holes.push_back(rat_ring(h));
+  }
+  canonicalize(out);
+  return out;
+}
+
+std::string QPointsAndSegments::to_string() const {
+  std::ostringstream out;
+  out << points.size() << " points";
+  for (std::size_t i = 0; i < points.size() && i < 6; ++i) out << " " << oracle::to_string(points[i]);
+  out << "; " << segments.size() << " segments";
+  for (std::size_t i = 0; i < segments.size() && i < 6; ++i)
+    out << " [" << oracle::to_string(segments[i].first) << " - " << oracle::to_string(segments[i].second) << "]";
+  return out.str();
+}
+
+QPointsAndSegments to_q(const PointsAndSegments& s) {
+  QPointsAndSegments out;
+  for (const RatPoint& p : s.points) out.points.push_back({p.x(), p.y()});
+  for (const auto& [p, q] : s.segments) out.segments.push_back({{p.x(), p.y()}, {q.x(), q.y()}});
+  return out;
+}
+
+QPointsAndSegments expected_intersection_degenerate(const QRegion& a, const QRegion& b, const QRegion& r) {
+  QPointsAndSegments out;
+  // Segments: A's maximal boundary pieces against B's on the same line, opposite direction.
+  const std::vector<BoundarySegment> ca = canonical_boundary(a), cb = canonical_boundary(b);
+  std::map<std::tuple<mpz_class, mpz_class, mpq_class>, std::vector<const BoundarySegment*>> by_line;
+  for (const BoundarySegment& s : cb) by_line[{s.dx, s.dy, s.offset}].push_back(&s);
+  for (const BoundarySegment& s : ca) {
+    // The same line traversed the other way: direction (-dx, -dy), offset -offset, t -> -t.
+    auto it = by_line.find({-s.dx, -s.dy, -s.offset});
+    if (it == by_line.end()) continue;
+    for (const BoundarySegment* o : it->second) {
+      const mpq_class o0 = -o->t1, o1 = -o->t0;
+      const mpq_class lo = std::max(s.t0, o0), hi = std::min(s.t1, o1);
+      // Members of one region may overlap: an edge inside the region is no boundary of it, and
+      // the intersection has area there.
+      if (lo < hi && locate(r, s.at((lo + hi) / 2)) == Where::Outside) {
+        QPoint p = s.at(lo), q = s.at(hi);
+        if (q < p) std::swap(p, q);
+        out.segments.push_back({p, q});
+      }
+    }
+  }
+  std::sort(out.segments.begin(), out.segments.end());
+  auto on_degenerate_segment = [&](const QPoint& p) {
+    for (const auto& [u, v] : out.segments)
+      if (orient(u, v, p) == 0 && !(p < u) && !(v < p)) return true;
+    return false;
+  };
+  auto touch = [&](const QRegion& from, const QRegion& other) {
+    for (const QRing& ring : from)
+      for (const QPoint& p : ring)
+        if (locate(other, p) == Where::Boundary && locate(r, p) == Where::Outside && !on_degenerate_segment(p))
+          out.points.push_back(p);
+  };
+  touch(a, b);
+  touch(b, a);
+  std::sort(out.points.begin(), out.points.end());
+  out.points.erase(std::unique(out.points.begin(), out.points.end()), out.points.end());
+  return out;
+}
+
+}  // namespace msum::oracle

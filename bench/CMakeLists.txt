@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Benchmarks: msum_bench and msum_decompose_bench (Google Benchmark) and, with MSUM_CGAL_ORACLE,
-# msum_compare_cgal.
+# msum_compare_cgal and msum_compare_booleans.
 find_package(benchmark REQUIRED)
 include(${PROJECT_SOURCE_DIR}/tests/support/CMakeLists.txt)
 
@@ -16,4 +16,7 @@ if(MSUM_CGAL_ORACLE)
   add_executable(msum_compare_cgal ${CMAKE_CURRENT_SOURCE_DIR}/compare_cgal.cpp)
   target_link_libraries(msum_compare_cgal PRIVATE msum_cgal_bridge msum_testsupport msum)
   target_compile_definitions(msum_compare_cgal PRIVATE MSUM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  add_executable(msum_compare_booleans ${CMAKE_CURRENT_SOURCE_DIR}/compare_booleans.cpp)
+  target_link_libraries(msum_compare_booleans PRIVATE msum_cgal_bridge msum_testsupport msum)
+  target_compile_definitions(msum_compare_booleans PRIVATE MSUM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endif()

@@ -218,7 +218,8 @@ BoolCase hand(const std::string& name, const std::vector<std::vector<Ring>>& a, 
 std::vector<BoolCase> country_cases() {
   std::vector<BoolCase> out;
   // Neighbours sharing stretches of border (and overlapping where the simplified borders cross);
-  // Lesotho lies in a hole of South Africa, Eswatini in a notch of it.
+  // this land data does not cut Lesotho out of South Africa, so LSO lies inside ZAF (whose two
+  // holes are lakes), and Syria has two lakes as holes.
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
            {"ISR", "PSE"}, {"ISR", "JOR"}, {"ISR", "LBN"}, {"LBN", "SYR"}, {"JOR", "SYR"}, {"BDI", "RWA"},
            {"SWZ", "ZAF"}, {"LSO", "ZAF"}, {"AUT", "SVN"}, {"AUT", "LIE"}, {"ALB", "MKD"}})

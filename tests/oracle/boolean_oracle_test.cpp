@@ -332,6 +332,11 @@ TEST(BooleanByHand, SquaresSharingAnEdgeIntersectInTheEdge) {
   EXPECT_EQ(boolean_operation(a, b, BooleanOp::Union).polygons, rect);
   EXPECT_EQ(boolean_operation(a, b, BooleanOp::SymmetricDifference).polygons, rect);
   EXPECT_EQ(boolean_operation(a, b, BooleanOp::Difference).polygons, a);
+  // CGAL agrees (a check of the bridge and its canonical form).
+  const CgalPolygonSet ca(a), cb(b);
+  EXPECT_EQ(cgal_boolean(ca, cb, BooleanOp::Union).polygons, rect);
+  EXPECT_EQ(cgal_boolean(ca, cb, BooleanOp::SymmetricDifference).polygons, rect);
+  EXPECT_EQ(cgal_boolean(ca, cb, BooleanOp::Difference).polygons, a);
 }
 
 TEST(BooleanByHand, SquaresTouchingAtACornerIntersectInThePoint) {
@@ -345,6 +350,7 @@ TEST(BooleanByHand, SquaresTouchingAtACornerIntersectInThePoint) {
   RatPolygonSet both = from_rings({{square(0, 0, 1)}, {square(1, 1, 1)}});
   canonicalize(both);
   EXPECT_EQ(boolean_operation(a, b, BooleanOp::Union).polygons, both);
+  EXPECT_EQ(cgal_boolean(CgalPolygonSet(a), CgalPolygonSet(b), BooleanOp::Union).polygons, both);
 }
 
 TEST(BooleanByHand, FillingAHoleExactlyLeavesTheHoleBoundaryAsFourSegments) {
@@ -357,6 +363,7 @@ TEST(BooleanByHand, FillingAHoleExactlyLeavesTheHoleBoundaryAsFourSegments) {
       {pt(3, 3), pt(3, 7)}, {pt(3, 3), pt(7, 3)}, {pt(3, 7), pt(7, 7)}, {pt(7, 3), pt(7, 7)}};
   EXPECT_EQ(r.degenerate.segments, sides);
   EXPECT_EQ(boolean_operation(a, b, BooleanOp::Union).polygons, from_rings({{outer}}));
+  EXPECT_EQ(cgal_boolean(CgalPolygonSet(a), CgalPolygonSet(b), BooleanOp::Union).polygons, from_rings({{outer}}));
 }
 
 TEST(BooleanByHand, CgalBridgeSplitsAPinchedOuterBoundary) {

@@ -15,7 +15,9 @@
 
 #include <chrono>
 #include <iostream>
+#include <algorithm>
 #include <optional>
+#include <tuple>
 #include <sstream>
 
 #include "msum/boolean.hpp"
@@ -104,6 +106,19 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// The first polygon of each side that the other lacks, as exact .dat text.
+std::string first_difference(const RatPolygonSet& mine, const RatPolygonSet& theirs) {
+  std::ostringstream out;
+  out << "msum " << mine.size() << " polygons, CGAL " << theirs.size() << "\n";
+  for (const auto& [x, y, name] : {std::tuple{&mine, &theirs, "msum"}, std::tuple{&theirs, &mine, "CGAL"}})
+    for (const RatPolygonWithHoles& p : *x)
+      if (std::find(y->begin(), y->end(), p) == y->end()) {
+        out << "first polygon only in " << name << ":\n" << write_dat({p});
+        break;
+      }
+  return out.str();
+}
+
 /// msum and CGAL on op(A, B): canonical bytes, exact areas, and where they differ, who is right.
 /// Returns msum's result (for feeding back) and CGAL's through `cgal_out`.
 BooleanResult check_op(const std::string& label, const RatPolygonSet& a, const RatPolygonSet& b, const CgalPolygonSet& ca,
@@ -149,7 +164,8 @@ BooleanResult check_op(const std::string& label, const RatPolygonSet& a, const R
                   << d.describe("msum", "cgal") << report.str();
   } else {
     EXPECT_TRUE(same_bytes) << "the same point set, but msum's canonical polygons differ from CGAL's cut and "
-                               "canonicalised ones (how rings are split or holes assigned at touching vertices)";
+                               "canonicalised ones (how rings are split or holes assigned at touching vertices)\n"
+                            << first_difference(mine.polygons, theirs.polygons);
   }
   if (op == BooleanOp::Intersection) {
     const QPointsAndSegments expected = expected_intersection_degenerate(ra, rb, theirs.region);

@@ -44,6 +44,89 @@ void cut_at_repeats(const QRing& ring, std::vector<QRing>* loops) {
   if (stack.size() >= 3) loops->push_back(std::move(stack));
 }
 
+/// Relinks the boundary edges of all rings so that each ring bounds one face: at a vertex where
+/// several boundary edges meet, an edge u -> v continues with the outgoing edge at v first
+/// clockwise from the direction v -> u (it closes the covered wedge left of u -> v). So regions
+/// touching at a point become separate rings, whichever way the input linked them.
+std::vector<QRing> face_rings(const QRegion& rings) {
+  struct DirectedEdge {
+    QPoint from, to;
+    bool used = false;
+  };
+  // Every vertex of any ring lying inside an edge cuts it there (CGAL merges collinear edges of
+  // one ring even across a vertex where the ring touches itself).
+  std::vector<std::pair<double, const QPoint*>> by_x;
+  for (const QRing& r : rings)
+    for (const QPoint& p : r) by_x.push_back({p.x.get_d(), &p});
+  std::sort(by_x.begin(), by_x.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<DirectedEdge> edges;
+  for (const QRing& r : rings)
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const QPoint& a = r[i];
+      const QPoint& b = r[(i + 1) % r.size()];
+      if (a == b) continue;
+      // Candidates by a conservative double box (mpq_get_d is monotone), then exactly.
+      const double x0 = std::min(a.x.get_d(), b.x.get_d()), x1 = std::max(a.x.get_d(), b.x.get_d());
+      std::vector<QPoint> cuts;
+      auto it = std::lower_bound(by_x.begin(), by_x.end(), x0, [](const auto& e, double x) { return e.first < x; });
+      for (; it != by_x.end() && it->first <= x1; ++it) {
+        const QPoint& p = *it->second;
+        if (p == a || p == b || orient(a, b, p) != 0) continue;
+        if (std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+            p.y <= std::max(a.y, b.y))
+          cuts.push_back(p);
+      }
+      // Along the edge from a: by distance, which is lexicographic order or its reverse.
+      std::sort(cuts.begin(), cuts.end());
+      cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+      if (b < a) std::reverse(cuts.begin(), cuts.end());
+      QPoint from = a;
+      for (const QPoint& c : cuts) {
+        edges.push_back({from, c});
+        from = c;
+      }
+      edges.push_back({from, b});
+    }
+  std::map<QPoint, std::vector<std::size_t>> outgoing;
+  for (std::size_t i = 0; i < edges.size(); ++i) outgoing[edges[i].from].push_back(i);
+  // Counter-clockwise angle from ref to d, compared exactly: half 0 is [0, pi), half 1 [pi, 2 pi).
+  auto half = [](const QPoint& ref, const QPoint& d) {
+    const mpq_class c = ref.x * d.y - ref.y * d.x;
+    const mpq_class dot = ref.x * d.x + ref.y * d.y;
+    return (c > 0 || (c == 0 && dot > 0)) ? 0 : 1;
+  };
+  auto ccw_less = [&](const QPoint& ref, const QPoint& d1, const QPoint& d2) {
+    const int h1 = half(ref, d1), h2 = half(ref, d2);
+    if (h1 != h2) return h1 < h2;
+    return d1.x * d2.y - d1.y * d2.x > 0;
+  };
+  auto next_of = [&](std::size_t e) {
+    const QPoint& v = edges[e].to;
+    const std::vector<std::size_t>& out = outgoing.at(v);
+    if (out.size() == 1) return out[0];
+    const QPoint back{edges[e].from.x - v.x, edges[e].from.y - v.y};
+    // First clockwise from `back` = the largest counter-clockwise angle from it.
+    std::size_t best = out[0];
+    for (std::size_t k = 1; k < out.size(); ++k) {
+      const QPoint db{edges[best].to.x - v.x, edges[best].to.y - v.y};
+      const QPoint dk{edges[out[k]].to.x - v.x, edges[out[k]].to.y - v.y};
+      if (ccw_less(back, db, dk)) best = out[k];
+    }
+    return best;
+  };
+  std::vector<QRing> out;
+  for (std::size_t start = 0; start < edges.size(); ++start) {
+    if (edges[start].used) continue;
+    QRing ring;
+    for (std::size_t e = start; !edges[e].used; e = next_of(e)) {
+      edges[e].used = true;
+      ring.push_back(edges[e].from);
+    }
+    out.push_back(std::move(ring));
+  }
+  return out;
+}
+
 RatRing rat_ring(const QRing& r) {
   RatRing out;
   out.reserve(r.size());
@@ -116,7 +199,7 @@ Adjudication adjudicate_boolean(const QRegion& a, const QRegion& b, BooleanOp op
 
 std::vector<RatPolygonWithHoles> canonical_polygons(const QRegion& rings) {
   std::vector<QRing> loops;
-  for (const QRing& r : rings) cut_at_repeats(r, &loops);
+  for (const QRing& r : face_rings(rings)) cut_at_repeats(r, &loops);
   std::vector<QRing> outers, holes;
   std::vector<mpq_class> outer_area;
   for (QRing& l : loops) {

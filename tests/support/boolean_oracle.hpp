@@ -30,11 +30,13 @@ Adjudication adjudicate_boolean(const QRegion& a, const QRegion& b, BooleanOp op
                                 const std::string& name_y);
 
 /// Canonical polygons with holes (polygon.hpp, canonicalize) from boundary rings with the interior
-/// on their left that may touch themselves or each other at vertices (CGAL's relatively simple
-/// rings): each ring is cut at its repeated vertices into simple loops, counter-clockwise loops
-/// become outer rings, and each clockwise loop becomes a hole of the smallest outer ring that
-/// contains it. Two descriptions of one regular set with the same touching vertices give equal
-/// results.
+/// on their left that may touch themselves or each other at vertices, however they are linked
+/// there (CGAL gives one polygon with holes per connected boundary, and relatively simple rings):
+/// the boundary edges are relinked at each vertex so that every ring bounds one face (each edge
+/// continues with the first boundary edge clockwise from its reverse), rings are cut at repeated
+/// vertices, counter-clockwise loops become outer rings and each clockwise loop a hole of the
+/// smallest outer ring that contains it. So regions touching at a point are separate polygons,
+/// and a hole touching its outer ring is a hole of its own (docs/design/arrangement.md).
 std::vector<RatPolygonWithHoles> canonical_polygons(const QRegion& rings);
 
 /// Exact points and maximal segments, like msum's PointsAndSegments but in QPoints.

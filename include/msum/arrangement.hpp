@@ -24,15 +24,24 @@ struct WeightedSegment {
   std::uint32_t label = 0;
 };
 
-/// A weighted segment that lies on the line through line_points[line0] and line_points[line1]
-/// (a piece of a longer input edge whose ends may be constructed points): side tests and
-/// crossings use the line's points, which keeps input-sized numbers on the fixed-width path.
-struct SupportedSegment {
-  RatPoint source;
-  RatPoint target;
+/// A vertex of a closed ring whose outgoing edge (to the next vertex of its ring) lies on the line
+/// through line_points[line0] and line_points[line1]: a piece of a longer input edge whose ends
+/// may be constructed points. Side tests and crossings use the line's points, which keeps
+/// input-sized numbers on the fixed-width path.
+struct SupportedVertex {
+  RatPoint point;
   std::uint32_t line0 = 0, line1 = 0;
-  int weight = 1;
-  std::uint32_t label = 0;
+};
+
+/// Closed rings of SupportedVertex: ring r is vertices[starts[r] .. starts[r + 1]) (starts ends
+/// with vertices.size()), each edge with weight +1 and label 0. Rings of one group are known to
+/// meet only at common vertices (the boundary of one partial union): their edge pairs are never
+/// tested for intersection. groups[r] is ring r's group; kNoGroup tests it against everything.
+struct SupportedRings {
+  std::vector<SupportedVertex> vertices;
+  std::vector<std::uint32_t> starts{0};
+  std::vector<std::uint32_t> groups;
+  static constexpr std::uint32_t kNoGroup = UINT32_MAX;
 };
 
 /// Where a point lies in a planar map.
@@ -75,8 +84,10 @@ class PlanarMap {
   /// Closed rings of label 0, each edge with weight +1 in its direction (a counter-clockwise ring
   /// adds 1 inside, a clockwise ring subtracts 1). `keep_cancelled` as !Options::drop_cancelled.
   explicit PlanarMap(const std::vector<const std::vector<RatPoint>*>& rings, bool keep_cancelled = false);
-  /// Segments on supporting lines given by points of `line_points` (see SupportedSegment).
-  PlanarMap(const std::vector<SupportedSegment>& segments, const std::vector<RatPoint>& line_points, Options options);
+  /// Rings on supporting lines given by points of `line_points` (SupportedRings). Each ring's
+  /// consecutive edges share one pool point, so they are recognised by index, without exact
+  /// comparisons of constructed points. support(e) indexes rings.vertices (the edge's first vertex).
+  PlanarMap(const SupportedRings& rings, const std::vector<RatPoint>& line_points, Options options);
   /// Segments given by index into a point pool, with supports: the internal constructor that the
   /// other three and overlay() use.
   explicit PlanarMap(detail::SplitResult&& split, Options options);

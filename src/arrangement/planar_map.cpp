@@ -61,17 +61,20 @@ PlanarMap::PlanarMap(const std::vector<const std::vector<RatPoint>*>& rings, boo
   build(detail::split_segments(std::move(pool), indexed, PlanarMapOptions{1, !keep_cancelled}));
 }
 
-PlanarMap::PlanarMap(const std::vector<SupportedSegment>& segments, const std::vector<RatPoint>& line_points,
-                     Options options) {
+PlanarMap::PlanarMap(const SupportedRings& rings, const std::vector<RatPoint>& line_points, Options options) {
+  MSUM_CHECK(!rings.starts.empty() && rings.starts.back() == rings.vertices.size());
+  MSUM_CHECK(rings.groups.size() + 1 == rings.starts.size());
   std::vector<RatPoint> pool;
   std::vector<detail::IndexedSegment> indexed;
-  pool.reserve(2 * segments.size());
-  indexed.reserve(segments.size());
-  for (const SupportedSegment& s : segments) {
-    const auto k = static_cast<std::uint32_t>(pool.size());
-    pool.push_back(s.source);
-    pool.push_back(s.target);
-    indexed.push_back({k, k + 1, s.weight, s.label, s.line0, s.line1});
+  pool.reserve(rings.vertices.size());
+  indexed.reserve(rings.vertices.size());
+  for (std::size_t r = 0; r + 1 < rings.starts.size(); ++r) {
+    const std::uint32_t first = rings.starts[r], end = rings.starts[r + 1];
+    for (std::uint32_t k = first; k < end; ++k) {
+      const SupportedVertex& s = rings.vertices[k];
+      pool.push_back(s.point);
+      indexed.push_back({k, k + 1 < end ? k + 1 : first, 1, 0, s.line0, s.line1, rings.groups[r]});
+    }
   }
   labels_ = options.labels;
   build(detail::split_segments(std::move(pool), indexed, options, &line_points));

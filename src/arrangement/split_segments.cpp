@@ -30,6 +30,7 @@ struct Seg {
   std::int32_t w;        // multiplicity a -> b (negative: b -> a)
   std::uint32_t label;
   std::uint32_t input;   // index in the input list
+  std::uint32_t group;   // SupportedRings::groups
   double xlo, xhi, ylo, yhi;  // enclosing box, widened past the approximation error
 };
 
@@ -92,6 +93,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     g.w = forward ? s.weight : -s.weight;
     g.label = s.label;
     g.input = k;
+    g.group = s.group;
     if (s.line0 == kSameLine) {
       MSUM_CHECK(!lines);
       g.l0 = g.a;
@@ -115,6 +117,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
   auto test_pair = [&](std::uint32_t i, std::uint32_t j) {
     const Seg& si = segs[i];
     const Seg& sj = segs[j];
+    if (si.group == sj.group && si.group != SupportedRings::kNoGroup) return;  // meet at common ends only
     ++out.candidate_pairs;
     if (si.a == sj.a || si.a == sj.b || si.b == sj.a || si.b == sj.b) {
       // A shared endpoint (consecutive ring edges): they meet only there unless collinear and

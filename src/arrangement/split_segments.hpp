@@ -37,6 +37,7 @@ struct IndexedSegment {
   std::int32_t weight = 1;
   std::uint32_t label = 0;
   std::uint32_t line0 = kSameLine, line1 = kSameLine;
+  std::uint32_t group = SupportedRings::kNoGroup;  ///< see SupportedRings::groups
 };
 
 /// Finds every intersection among the segments (box scan or Bentley-Ottmann sweep, then exact tests),

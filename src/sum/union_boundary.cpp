@@ -23,55 +23,74 @@ SumLines::SumLines(const std::vector<ConvexPiece>& pieces) {
   }
 }
 
+void Boundary::append(const Boundary& b, std::uint32_t group) {
+  const auto offset = static_cast<std::uint32_t>(rings.vertices.size());
+  rings.vertices.insert(rings.vertices.end(), b.rings.vertices.begin(), b.rings.vertices.end());
+  for (std::size_t r = 1; r < b.rings.starts.size(); ++r) {
+    rings.starts.push_back(b.rings.starts[r] + offset);
+    rings.groups.push_back(group);
+  }
+  box = {std::min(box.xlo, b.box.xlo), std::max(box.xhi, b.box.xhi), std::min(box.ylo, b.box.ylo),
+         std::max(box.yhi, b.box.yhi)};
+}
+
 Boundary piece_boundary(const SumLines& lines, const std::vector<ConvexPiece>& pieces, std::size_t i) {
   Boundary b;
   const ConvexPiece& p = pieces[i];
   const std::uint32_t base = lines.first[i];
   const auto n = static_cast<std::uint32_t>(p.size());
-  b.edges.reserve(n);
-  for (std::uint32_t k = 0; k < n; ++k) {
-    const std::uint32_t next = (k + 1) % n;
-    b.edges.push_back({p[k], p[next], base + k, base + next, 1, 0});
-  }
+  b.rings.vertices.reserve(n);
+  for (std::uint32_t k = 0; k < n; ++k) b.rings.vertices.push_back({p[k], base + k, base + (k + 1) % n});
+  b.rings.starts.push_back(n);
+  b.rings.groups.push_back(0);
   b.box = box_of(p);
   return b;
 }
 
 namespace {
 
-// The covered region's boundary of a map: its halfedge cycles, with runs of collinear edges joined.
-Boundary read_boundary(const PlanarMap& map, const std::vector<SupportedSegment>& inputs) {
+// The covered region's boundary of a map: its halfedge cycles, with runs of collinear edges
+// joined across vertices that no other boundary edge touches (where rings touch, the vertex stays
+// in both, so that edges of one boundary meet only at common ends: see SupportedRings::groups).
+Boundary read_boundary(const PlanarMap& map, const SupportedRings& inputs) {
   std::vector<char> covered(map.faces().size());
   for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = map.winding(f, 0) > 0;
   Boundary out;
   const auto& he = map.halfedges();
   const std::vector<RatPoint>& v = map.vertices();
+  const std::vector<std::vector<std::uint32_t>> cycles = map.boundary_halfedge_cycles(covered);
+  std::vector<std::uint8_t> leaving(v.size(), 0);  // boundary halfedges leaving each vertex (capped)
+  for (const auto& cycle : cycles)
+    for (std::uint32_t h : cycle) leaving[he[h].origin] = static_cast<std::uint8_t>(std::min(2, leaving[he[h].origin] + 1));
   Box box;
-  for (const std::vector<std::uint32_t>& cycle : map.boundary_halfedge_cycles(covered)) {
+  for (const std::vector<std::uint32_t>& cycle : cycles) {
     const std::size_t n = cycle.size();
     MSUM_CHECK(n >= 3);
-    // Start after a corner so that no run of collinear edges wraps around the start.
-    auto straight = [&](std::size_t k) {  // does the ring go straight on at the origin of cycle[k]?
+    // Does the ring go straight on through the origin of cycle[k], touched by no other ring?
+    auto straight = [&](std::size_t k) {
       const std::uint32_t in = cycle[(k + n - 1) % n], out = cycle[k];
-      return orientation(v[he[in].origin], v[he[out].origin], v[map.target(out)]) == Sign::Zero;
+      return leaving[he[out].origin] == 1 &&
+             orientation(v[he[in].origin], v[he[out].origin], v[map.target(out)]) == Sign::Zero;
     };
+    // Start after a corner so that no run of collinear edges wraps around the start.
     std::size_t start = 0;
     while (start < n && straight(start)) ++start;
     MSUM_CHECK(start < n);
     for (std::size_t k = 0; k < n;) {
       const std::uint32_t h = cycle[(start + k) % n];
-      const SupportedSegment& line = inputs[map.support(h / 2)];
+      const SupportedVertex& line = inputs.vertices[map.support(h / 2)];
       std::size_t run = 1;
       while (k + run < n && straight((start + k + run) % n)) ++run;
-      const std::uint32_t last = cycle[(start + k + run - 1) % n];
       const RatPoint& a = v[he[h].origin];
-      out.edges.push_back({a, v[map.target(last)], line.line0, line.line1, 1, 0});
+      out.rings.vertices.push_back({a, line.line0, line.line1});
       box.xlo = std::min(box.xlo, a.fx());
       box.xhi = std::max(box.xhi, a.fx());
       box.ylo = std::min(box.ylo, a.fy());
       box.yhi = std::max(box.yhi, a.fy());
       k += run;
     }
+    out.rings.starts.push_back(static_cast<std::uint32_t>(out.rings.vertices.size()));
+    out.rings.groups.push_back(0);
   }
   out.box = box.widened();
   return out;
@@ -80,18 +99,20 @@ Boundary read_boundary(const PlanarMap& map, const std::vector<SupportedSegment>
 }  // namespace
 
 Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size) {
-  std::vector<SupportedSegment> all;
+  Boundary all;
   std::size_t total = 0;
-  for (const Boundary* b : parts) total += b->edges.size();
-  all.reserve(total);
-  for (const Boundary* b : parts) all.insert(all.end(), b->edges.begin(), b->edges.end());
-  const PlanarMap map(all, lines.points, PlanarMapOptions{1, true});
+  for (const Boundary* b : parts) total += b->rings.vertices.size();
+  all.rings.vertices.reserve(total);
+  // Each part's edges meet only at common vertices: one group per part.
+  for (std::uint32_t g = 0; g < parts.size(); ++g) all.append(*parts[g], g);
+  const PlanarMap map(all.rings, lines.points, PlanarMapOptions{1, true});
   if (size) *size = {map.vertex_count(), map.edge_count(), map.bounded_face_count()};
-  return read_boundary(map, all);
+  return read_boundary(map, all.rings);
 }
 
 std::vector<RatPolygonWithHoles> boundary_polygons(const Boundary& boundary, const SumLines& lines) {
-  const PlanarMap map(boundary.edges, lines.points, PlanarMapOptions{1, true});
+  // The rings of one boundary meet only at common vertices: one group, so no pair is tested.
+  const PlanarMap map(boundary.rings, lines.points, PlanarMapOptions{1, true});
   std::vector<char> covered(map.faces().size());
   for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = map.winding(f, 0) > 0;
   return map.region_polygons(covered);

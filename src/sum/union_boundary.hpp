@@ -20,11 +20,13 @@ struct SumLines {
   explicit SumLines(const std::vector<ConvexPiece>& pieces);
 };
 
-/// A region's boundary: directed edges with the region on their left, each on a line of SumLines
-/// (maximal: consecutive collinear edges of one boundary ring are joined), and their box.
+/// A region's boundary: closed rings with the region on their left, each edge on a line of
+/// SumLines (maximal: consecutive collinear edges of a ring are joined), and their box.
 struct Boundary {
-  std::vector<SupportedSegment> edges;
+  SupportedRings rings;
   Box box;
+  /// Appends b's rings, all in group `group`.
+  void append(const Boundary& b, std::uint32_t group);
 };
 
 /// The boundary of convex piece i.

@@ -35,9 +35,7 @@ struct MergeStats {
 Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats& ms) {
   if (a.box.disjoint(b.box)) {
     // Disjoint boxes: the union's boundary is both boundaries as they are.
-    a.edges.insert(a.edges.end(), b.edges.begin(), b.edges.end());
-    a.box = {std::min(a.box.xlo, b.box.xlo), std::max(a.box.xhi, b.box.xhi), std::min(a.box.ylo, b.box.ylo),
-             std::max(a.box.yhi, b.box.yhi)};
+    a.append(b, 0);  // rings from both keep meeting at common vertices only
     return a;
   }
   detail::ArrangementSize size;

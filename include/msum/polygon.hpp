@@ -13,6 +13,9 @@ namespace msum {
 using Ring = std::vector<Point>;        ///< vertices in order, closing edge implied
 using RatRing = std::vector<RatPoint>;  ///< same, with exact rational vertices
 
+/// Orientation of a simple grid ring by one orientation predicate at its smallest vertex.
+bool is_counter_clockwise(const Ring& ring);
+
 /// Twice the signed area of a ring (positive when counter-clockwise). Exact.
 mpq_class twice_signed_area(const Ring& ring);
 mpq_class twice_signed_area(const RatRing& ring);

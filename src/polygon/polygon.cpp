@@ -70,7 +70,17 @@ Polygon Polygon::reversed() const {
   return Polygon(std::move(r));
 }
 
-bool Polygon::is_counter_clockwise() const { return sgn(twice_signed_area(vertices_)) > 0; }
+bool Polygon::is_counter_clockwise() const { return msum::is_counter_clockwise(vertices_); }
+
+bool is_counter_clockwise(const Ring& ring) {
+  // At the smallest vertex both neighbours lie to its right (or straight above), so a simple ring
+  // turns there, and the turn is the ring's orientation (one degree-2 predicate, no area).
+  const std::size_t n = ring.size();
+  const std::size_t m = static_cast<std::size_t>(std::min_element(ring.begin(), ring.end()) - ring.begin());
+  const Sign turn = orientation(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]);
+  if (turn != Sign::Zero) return turn == Sign::Positive;
+  return sgn(twice_signed_area(ring)) > 0;  // a spike at the smallest vertex: not a simple ring
+}
 
 mpq_class PolygonWithHoles::area() const {
   mpq_class a = outer_.area();

@@ -108,7 +108,7 @@ Result<PolygonWithHoles> PolygonWithHoles::from_rings(std::vector<Ring> rings) {
       e.ring = r;
       return e;
     }
-    ccw[r] = sgn(twice_signed_area(rings[r])) > 0;
+    ccw[r] = is_counter_clockwise(rings[r]);
     valid.push_back(std::move(p).value());
   }
 

@@ -148,7 +148,7 @@ Result<Polygon> Polygon::from_ring(Ring ring) {
   if (auto e = check_duplicates(ring)) return *e;
   if (auto e = check_collinear(ring)) return *e;
   if (auto e = check_simple(ring)) return *e;
-  if (sgn(twice_signed_area(ring)) < 0) {
+  if (!msum::is_counter_clockwise(ring)) {  // simple now: one predicate at the smallest vertex decides
     std::reverse(ring.begin(), ring.end());
     std::rotate(ring.begin(), ring.end() - 1, ring.end());  // keep vertex 0 first
   }

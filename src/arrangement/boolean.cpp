@@ -10,6 +10,7 @@
 // them: see boolean.hpp).
 #include <chrono>
 
+#include "arrangement/split_segments.hpp"
 #include "msum/arrangement.hpp"
 #include "msum/boolean.hpp"
 #include "msum/error.hpp"
@@ -44,27 +45,41 @@ bool apply(BooleanOp op, bool a, bool b) {
   return false;
 }
 
-void add_ring(std::vector<WeightedSegment>& out, const RatRing& ring, bool outer, std::uint32_t label) {
-  if (ring.size() < 3) return;
-  const int w = is_counter_clockwise(ring) == outer ? 1 : -1;
-  for (std::size_t i = 0; i < ring.size(); ++i) out.push_back({ring[i], ring[(i + 1) % ring.size()], w, label});
-}
+// Rings as pool points and indexed segments: consecutive edges share a pool index, so the map
+// recognises them as adjacent without testing them.
+struct RingInput {
+  std::vector<RatPoint> pool;
+  std::vector<detail::IndexedSegment> segments;
 
-void add_set(std::vector<WeightedSegment>& out, const RatPolygonSet& set, std::uint32_t label) {
-  for (const RatPolygonWithHoles& p : set) {
-    add_ring(out, p.outer, true, label);
-    for (const RatRing& h : p.holes) add_ring(out, h, false, label);
+  void add_ring(const RatRing& ring, bool outer, std::uint32_t label) {
+    if (ring.size() < 3) return;
+    const int w = is_counter_clockwise(ring) == outer ? 1 : -1;
+    const auto first = static_cast<std::uint32_t>(pool.size());
+    const auto n = static_cast<std::uint32_t>(ring.size());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      pool.push_back(ring[i]);
+      segments.push_back({first + i, first + (i + 1) % n, w, label});
+    }
   }
-}
+
+  void add_set(const RatPolygonSet& set, std::uint32_t label) {
+    for (const RatPolygonWithHoles& p : set) {
+      add_ring(p.outer, true, label);
+      for (const RatRing& h : p.holes) add_ring(h, false, label);
+    }
+  }
+};
 
 }  // namespace
 
 BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<WeightedSegment> segments;
-  add_set(segments, a, 0);
-  add_set(segments, b, 1);
-  const PlanarMap map(segments, PlanarMap::Options{2, /*drop_cancelled=*/true});
+  RingInput input;
+  input.add_set(a, 0);
+  input.add_set(b, 1);
+  const std::size_t input_segments = input.segments.size();
+  const PlanarMapOptions options{2, /*drop_cancelled=*/true};
+  const PlanarMap map(detail::split_segments(std::move(input.pool), input.segments, options), options);
 
   const std::size_t nf = map.faces().size();
   std::vector<char> in_a(nf), in_b(nf), in(nf);
@@ -95,7 +110,7 @@ BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, 
   result.degenerate = map.points_and_segments(edge_in, vertex_in);
 
   BooleanStats& s = result.stats;
-  s.input_segments = segments.size();
+  s.input_segments = input_segments;
   s.arrangement_vertices = map.vertex_count();
   s.arrangement_edges = map.edge_count();
   s.arrangement_faces = map.bounded_face_count();

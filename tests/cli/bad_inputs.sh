@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# Every file in tests/data/bad/ fails with its documented exit status and a message naming the file and the defect.
+# Every file in tests/data/bad/ fails with its documented exit status and a message naming the file and the defect (sum, decompose, boolean, bench --op).
 source "$(dirname "$0")/common.bash"
 square good.dat 0 0 1
 shopt -s nullglob
@@ -43,6 +43,11 @@ for f in "${files[@]}"; do
   status=$rc
   run sum "$TMP/good.dat" "$f"; expect_rc "$status" "$name as second input"
   run decompose "$f" --method slab; expect_rc "$status" "decompose $name"
+  # msum boolean reads its inputs the same way: same status, same message, either side.
+  run boolean "$f" "$TMP/good.dat" --op intersection; expect_rc "$status" "boolean $name"
+  expect_err "${name//./\\.}" "boolean: $name is named in the message"
+  run boolean "$TMP/good.dat" "$f" --op union; expect_rc "$status" "boolean $name as second input"
+  run bench "$f" "$TMP/good.dat" --op xor --repeat 1; expect_rc "$status" "bench --op $name"
 done
 
 # Inexact input is accepted with --snap, which reports how far it moved.

@@ -5,7 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "boolean_inputs.hpp"
+#include "msum/boolean.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
@@ -30,16 +30,28 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
+// "scale": the exponent k of the io grid (null on the rational path), "translated": whether an
+// offset was needed to keep the inputs in range.
+void scale_fields(nlohmann::ordered_json& j, const Inputs& in) {
+  if (in.mapping.path == SumPath::Grid) {
+    j["scale"] = in.mapping.grid.scale_exponent;
+  } else {
+    j["scale"] = nullptr;
+  }
+  j["translated"] = in.mapping.translated();
+}
+
 nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, const Inputs& in,
                                     const std::vector<double>& ms, const SumResult& r) {
   const SumStats& s = r.stats;
-  std::vector<RatPolygonWithHoles> sum = unscale(r.polygons, in.grid.scale_exponent);
+  const std::vector<RatPolygonWithHoles>& sum = r.polygons;
   nlohmann::ordered_json j;
   j["inputs"] = {args.a, args.b};
   j["method"] = to_string(o.method);
   j["decomposition_p"] = msum::to_string(o.decomposition_p.method);
   j["decomposition_q"] = msum::to_string(o.decomposition_q.method);
   j["union"] = to_string(o.union_method);
+  j["path"] = msum::to_string(s.path);  // rational: its own slab decomposition, the options above ignored
   j["repeat"] = ms.size();
   j["ms_median"] = median(ms);
   j["ms_min"] = *std::min_element(ms.begin(), ms.end());
@@ -49,9 +61,9 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   j["ms_convex_sums"] = s.ms_convex_sums;
   j["ms_union"] = s.ms_union;
   j["ms_tight"] = s.ms_tight;
-  j["scale"] = in.grid.scale_exponent;
-  j["input_vertices_p"] = in.sets[0].vertex_count();
-  j["input_vertices_q"] = in.sets[1].vertex_count();
+  scale_fields(j, in);
+  j["input_vertices_p"] = input_vertex_count(in.mapping, 0);
+  j["input_vertices_q"] = input_vertex_count(in.mapping, 1);
   j["pieces_p"] = s.pieces_p;
   j["pieces_q"] = s.pieces_q;
   j["convex_sums"] = s.convex_sums;
@@ -75,19 +87,20 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
 int run_boolean_bench(const BenchArgs& args) {
   const std::optional<BooleanOp> op = parse_boolean_op(args.op);
   if (!op) return report(kExitUsage, "unknown --op '" + args.op + "' (union, intersection, difference, xor)");
-  auto inputs = load_inputs({args.a, args.b}, args.input);
+  LoadOptions load;
+  load.common_offset = true;
+  auto inputs = load_inputs({args.a, args.b}, args.input, load);
   if (!inputs) return report(inputs.error());
   const Inputs& in = inputs.value();
-  const BooleanOperands operands = boolean_operands(in);
   std::vector<double> ms;
   std::optional<BooleanResult> last;
   for (int i = 0; i < args.repeat; ++i) {
     Stopwatch clock;
-    BooleanResult r = boolean_operation(operands.a, operands.b, *op);
+    BooleanResult r = boolean_inputs(in.mapping, *op);
     ms.push_back(clock.milliseconds());
     last = std::move(r);
   }
-  const RatPolygonSet result = unscale(last->polygons, in.grid.scale_exponent);
+  const RatPolygonSet& result = last->polygons;
   const BooleanStats& s = last->stats;
   nlohmann::ordered_json j;
   j["inputs"] = {args.a, args.b};
@@ -98,9 +111,10 @@ int run_boolean_bench(const BenchArgs& args) {
   j["ms_min"] = *std::min_element(ms.begin(), ms.end());
   j["ms_max"] = *std::max_element(ms.begin(), ms.end());
   j["ms_read"] = in.ms_read;
-  j["scale"] = in.grid.scale_exponent;
-  j["input_vertices_p"] = in.sets[0].vertex_count();
-  j["input_vertices_q"] = in.sets[1].vertex_count();
+  j["path"] = msum::to_string(in.mapping.path);
+  scale_fields(j, in);
+  j["input_vertices_p"] = input_vertex_count(in.mapping, 0);
+  j["input_vertices_q"] = input_vertex_count(in.mapping, 1);
   j["pieces_p"] = 0;
   j["pieces_q"] = 0;
   j["input_segments"] = s.input_segments;
@@ -126,11 +140,13 @@ int run_bench(const BenchArgs& args) {
   const Inputs& in = inputs.value();
   if (args.input.snap) report_snapping(in);
 
+  SumOptions sum_options = options.value();
+  sum_options.force_rational = force_rational(args.input);
   std::vector<double> ms;
   std::optional<SumResult> last;
   for (int i = 0; i < args.repeat; ++i) {
     Stopwatch clock;
-    auto result = minkowski_sum(in.sets[0], in.sets[1], options.value());
+    auto result = sum_inputs(in.mapping, sum_options);
     ms.push_back(clock.milliseconds());
     if (!result) return report(name_operand(result.error(), in));
     last = std::move(result).value();

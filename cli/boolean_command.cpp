@@ -3,7 +3,7 @@
 #include <iostream>
 #include <memory>
 
-#include "boolean_inputs.hpp"
+#include "msum/boolean.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
@@ -31,8 +31,8 @@ std::string render(Format format, const RatPolygonSet& polygons, const PointsAnd
     case Format::Json: return write_json(polygons, nullptr, &degenerate);
     case Format::Svg: {
       SvgScene scene;
-      scene.p = to_input_units(in.sets[0], in.grid.scale_exponent);
-      scene.q = to_input_units(in.sets[1], in.grid.scale_exponent);
+      scene.p = input_polygons(in.mapping, 0);
+      scene.q = input_polygons(in.mapping, 1);
       scene.sum = polygons;
       return write_svg(scene);
     }
@@ -45,17 +45,19 @@ int run_boolean(const BooleanArgs& args) {
   if (!op) return report(kExitUsage, "unknown --op '" + args.op + "' (union, intersection, difference, xor)");
   auto format = choose_format(args.format, args.output, Format::Dat);
   if (!format) return report(format.error());
-  auto inputs = load_inputs({args.a, args.b}, args.input);
+  // Both inputs take one offset: op(A + t, B + t) = op(A, B) + t.
+  LoadOptions load;
+  load.common_offset = true;
+  auto inputs = load_inputs({args.a, args.b}, args.input, load);
   if (!inputs) return report(inputs.error());
   const Inputs& in = inputs.value();
   if (args.input.snap) report_snapping(in);
 
-  const BooleanOperands operands = boolean_operands(in);
   Stopwatch clock;
-  const BooleanResult r = boolean_operation(operands.a, operands.b, *op);
+  const BooleanResult r = boolean_inputs(in.mapping, *op);
   const double ms = clock.milliseconds();
-  const RatPolygonSet polygons = unscale(r.polygons, in.grid.scale_exponent);
-  const PointsAndSegments degenerate = unscale(r.degenerate, in.grid.scale_exponent);
+  const RatPolygonSet& polygons = r.polygons;
+  const PointsAndSegments& degenerate = r.degenerate;
   if (int rc = write_output(args.output, render(format.value(), polygons, degenerate, in)); rc != kExitOk) return rc;
 
   const bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();

@@ -33,7 +33,7 @@ std::string render(Format format, const Inputs& in, const std::vector<ConvexPiec
     case Format::Json: return write_pieces_json(pieces, &metrics);
     case Format::Svg: {
       SvgScene scene;
-      scene.p = to_input_units(in.sets[0], in.grid.scale_exponent);
+      scene.p = input_polygons(in.mapping, 0);
       scene.pieces_p = pieces;
       return write_svg(scene);
     }
@@ -71,16 +71,18 @@ int run_decompose(const DecomposeArgs& args) {
   }
   std::vector<std::string> specs{args.a};
   if (!args.with.empty()) specs.push_back(args.with);
-  auto inputs = load_inputs(specs, args.input);
+  LoadOptions load;
+  load.require_grid = true;  // the decompositions run on the grid only
+  auto inputs = load_inputs(specs, args.input, load);
   if (!inputs) return report(inputs.error());
   const Inputs& in = inputs.value();
   if (args.input.snap) report_snapping(in);
 
   Result<Decomposition> decomposition = Decomposition{};
   if (args.with.empty()) {
-    decomposition = decompose(in.sets[0], options);
+    decomposition = decompose(in.mapping.sets[0], options);
   } else {
-    auto both = decompose_mixed(in.sets[0], in.sets[1]);
+    auto both = decompose_mixed(in.mapping.sets[0], in.mapping.sets[1]);
     if (both) {
       decomposition = std::move(both.value().p);
     } else {
@@ -94,7 +96,7 @@ int run_decompose(const DecomposeArgs& args) {
     return report(e);
   }
   const Decomposition& d = decomposition.value();
-  auto pieces = to_input_units(d.pieces, in.grid.scale_exponent);
+  auto pieces = input_units(in.mapping, 0)(d.pieces);
   if (int rc = write_output(args.output, render(format.value(), in, pieces, d.metrics)); rc != kExitOk) return rc;
   print_metrics(args.output.empty() ? std::cerr : std::cout, options.method, d.metrics);
   return kExitOk;

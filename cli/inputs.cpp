@@ -11,19 +11,25 @@ namespace msum::cli {
 void add_input_options(CLI::App& command, InputOptions& o) {
   o.scale_option = command.add_option("--scale", o.scale,
                                       "Multiply input coordinates by 10^K to put them on the integer grid "
-                                      "(default: the smallest K that makes every coordinate exact)")
+                                      "(default: the smallest K that makes every coordinate exact; where no grid "
+                                      "holds the input, msum computes on the exact rational path)")
                        ->type_name("K")
                        ->check(CLI::Range(0, kMaxScaleExponent));
   command.add_flag("--snap", o.snap,
                    "Round coordinates that are not exact at the chosen scale to the nearest grid point "
-                   "(and report how far they moved) instead of failing with exit status 4");
+                   "(and report how far they moved) instead of computing on the exact rational path");
   command.add_option("--feature", o.feature, "GeoJSON input: which feature of a FeatureCollection to read (0-based)")
       ->type_name("N")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  command.add_option("--path", o.path,
+                     "auto: the integer grid where one holds the inputs, else the exact rational path; "
+                     "rational: the exact rational path always (slower; for comparison)")
+      ->check(CLI::IsMember({"auto", "rational"}))
+      ->capture_default_str();
 }
 
-Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& o) {
+Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& o, const LoadOptions& load) {
   Stopwatch clock;
   Inputs in;
   ParseOptions parse_options;
@@ -36,23 +42,29 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
   }
   std::vector<const ParsedInput*> all;
   for (const ParsedInput& p : in.parsed) all.push_back(&p);
-  GridOptions grid_options;
-  if (o.scale_option != nullptr && o.scale_option->count() > 0) grid_options.scale_exponent = o.scale;
-  grid_options.snap = o.snap;
-  auto grid = choose_grid(all, grid_options);
-  if (!grid) return grid.error();
-  in.grid = grid.value();
-  for (const ParsedInput& p : in.parsed) {
-    auto set = to_polygon_set(p, in.grid);
-    if (!set) return set.error();
-    in.sets.push_back(std::move(set).value());
+  InputMappingOptions options;
+  if (o.scale_option != nullptr && o.scale_option->count() > 0) options.grid.scale_exponent = o.scale;
+  options.grid.snap = o.snap;
+  options.common_offset = load.common_offset;
+  options.require_grid = load.require_grid;
+  auto mapping = map_inputs(all, options);
+  if (!mapping) return mapping.error();
+  in.mapping = std::move(mapping).value();
+  if (in.mapping.path == SumPath::Rational) {
+    std::cerr << "msum: note: no integer grid holds the input exactly (" << in.mapping.reason
+              << "); computing on the exact rational path (slower)\n";
   }
   in.ms_read = clock.milliseconds();
   return in;
 }
 
 void report_snapping(const Inputs& in) {
-  const GridMapping& g = in.grid;
+  if (in.mapping.path == SumPath::Rational) {
+    std::cerr << "msum: not snapped: no grid of at most 10^" << kMaxAutoScaleExponent
+              << " holds the input even rounded; computed exactly\n";
+    return;
+  }
+  const GridMapping& g = in.mapping.grid;
   std::cerr << "msum: snapped to the grid of 1/10^" << g.scale_exponent << " input units: ";
   if (g.moved_vertices == 0) {
     std::cerr << "no vertex moved (the input is exact on this grid)\n";
@@ -60,34 +72,6 @@ void report_snapping(const Inputs& in) {
   }
   std::cerr << g.moved_vertices << (g.moved_vertices == 1 ? " vertex" : " vertices") << " moved, by at most "
             << to_exact_string(g.max_moved) << " (" << to_double_string(g.max_moved) << ") in x or y\n";
-}
-
-std::size_t hole_count(const PolygonSet& set) {
-  std::size_t n = 0;
-  for (const PolygonWithHoles& p : set.polygons()) n += p.holes().size();
-  return n;
-}
-
-std::vector<RatPolygonWithHoles> to_input_units(const PolygonSet& set, int scale_exponent) {
-  std::vector<RatPolygonWithHoles> out;
-  for (const PolygonWithHoles& p : set.polygons()) out.push_back(to_rat(p));
-  return unscale(std::move(out), scale_exponent);
-}
-
-std::vector<RatRing> to_input_units(std::vector<RatRing> rings, int scale_exponent) {
-  for (RatRing& r : rings) r = unscale(std::move(r), scale_exponent);
-  return rings;
-}
-
-std::vector<std::pair<RatPoint, RatPoint>> to_input_units(const std::vector<std::pair<RatPoint, RatPoint>>& edges,
-                                                          int scale_exponent) {
-  std::vector<std::pair<RatPoint, RatPoint>> out;
-  out.reserve(edges.size());
-  for (const auto& [a, b] : edges) {
-    RatRing both = unscale(RatRing{a, b}, scale_exponent);
-    out.emplace_back(both[0], both[1]);
-  }
-  return out;
 }
 
 Error name_operand(Error error, const Inputs& inputs) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Reading the input files of a command onto one common grid, and mapping results back to input units.
+// Reading the input files of a command onto one exact grid (or the rational path) with the
+// library's map_inputs; results come back from the library in input units.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -15,34 +16,35 @@ struct InputOptions {
   CLI::Option* scale_option = nullptr;  ///< set by add_input_options; counts whether --scale was given
   bool snap = false;
   int feature = 0;
+  std::string path = "auto";  ///< --path: auto (grid where one fits) or rational (force the slow path)
 };
 
-/// --scale, --snap and --feature.
+/// --scale, --snap, --feature and --path.
 void add_input_options(CLI::App& command, InputOptions& options);
 
 struct Inputs {
   std::vector<ParsedInput> parsed;
-  std::vector<PolygonSet> sets;  ///< on the grid, validated; one per input spec
-  GridMapping grid;              ///< one mapping for all inputs (their sum lives on one grid)
-  double ms_read = 0;            ///< parsing, grid choice and validation
+  InputMapping mapping;  ///< one mapping for all inputs (their sum lives on one grid)
+  double ms_read = 0;    ///< parsing, grid choice and validation
 };
 
-/// Reads every spec, chooses ONE grid for all of them and validates. Errors name the file.
-Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& options);
+struct LoadOptions {
+  bool common_offset = false;  ///< msum boolean: one translation for both inputs
+  bool require_grid = false;   ///< msum decompose: grid methods only
+};
+
+/// Reads every spec, maps them all at once (map_inputs) and validates. Errors name the file. On
+/// the rational path, tells why on stderr as a note.
+Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& options,
+                           const LoadOptions& load = {});
+
+/// True when --path rational asks for the exact rational path.
+inline bool force_rational(const InputOptions& options) { return options.path == "rational"; }
 
 /// An error of minkowski_sum about operand "P" or "Q", renamed after that input's file.
 Error name_operand(Error error, const Inputs& inputs);
 
 /// With --snap: tells on stderr how far snapping moved the input.
 void report_snapping(const Inputs& inputs);
-
-/// Vertices and holes of an input set, for summaries.
-std::size_t hole_count(const PolygonSet& set);
-
-/// Grid results back in the units of the input files.
-std::vector<RatPolygonWithHoles> to_input_units(const PolygonSet& set, int scale_exponent);
-std::vector<RatRing> to_input_units(std::vector<RatRing> rings, int scale_exponent);
-std::vector<std::pair<RatPoint, RatPoint>> to_input_units(const std::vector<std::pair<RatPoint, RatPoint>>& edges,
-                                                          int scale_exponent);
 
 }  // namespace msum::cli

@@ -27,25 +27,23 @@ struct SumArgs {
   CLI::Option* summary_option = nullptr;
 };
 
+// Results of sum_inputs are in input units already.
 SvgScene make_scene(const Inputs& in, const SumResult& r, const std::vector<RatPolygonWithHoles>& sum) {
-  int k = in.grid.scale_exponent;
   SvgScene scene;
-  scene.p = to_input_units(in.sets[0], k);
-  scene.q = to_input_units(in.sets[1], k);
-  scene.pieces_p = to_input_units(r.pieces_p, k);
-  scene.pieces_q = to_input_units(r.pieces_q, k);
+  scene.p = input_polygons(in.mapping, 0);
+  scene.q = input_polygons(in.mapping, 1);
+  scene.pieces_p = r.pieces_p;
+  scene.pieces_q = r.pieces_q;
   scene.sum = sum;
-  scene.arrangement_edges = to_input_units(r.arrangement_edges, k);
-  if (r.has_tight_set) scene.tight = unscale(r.tight, k);
+  scene.arrangement_edges = r.arrangement_edges;
+  if (r.has_tight_set) scene.tight = r.tight;
   return scene;
 }
 
 std::string render(Format format, const std::vector<RatPolygonWithHoles>& sum, const SumResult& r,
                    const Inputs& in) {
   // The tight set goes into every format but dat, which holds polygons only (DESIGN.md).
-  std::optional<TightSet> tight;
-  if (r.has_tight_set) tight = unscale(r.tight, in.grid.scale_exponent);
-  const TightSet* t = tight ? &*tight : nullptr;
+  const TightSet* t = r.has_tight_set ? &r.tight : nullptr;
   switch (format) {
     case Format::Dat: return write_dat(sum);
     case Format::Wkt: return write_wkt(sum, t);
@@ -69,8 +67,9 @@ int run_sum(const SumArgs& args) {
   SumOptions sum_options = options.value();
   sum_options.keep_details = format.value() == Format::Svg || !args.svg.empty();
   sum_options.tight_set = args.tight;
+  sum_options.force_rational = force_rational(args.input);
   Stopwatch sum_clock;
-  auto result = minkowski_sum(in.sets[0], in.sets[1], sum_options);
+  auto result = sum_inputs(in.mapping, sum_options);
   double ms_sum = sum_clock.milliseconds();
   if (!result) return report(name_operand(result.error(), in));
   const SumResult& r = result.value();
@@ -80,7 +79,7 @@ int run_sum(const SumArgs& args) {
                  "--format json, wkt, geojson or svg include it\n";
   }
   Stopwatch write_clock;
-  std::vector<RatPolygonWithHoles> sum = unscale(r.polygons, in.grid.scale_exponent);
+  const std::vector<RatPolygonWithHoles>& sum = r.polygons;
   if (int rc = write_output(args.output, render(format.value(), sum, r, in)); rc != kExitOk) return rc;
   if (!args.svg.empty())
     if (int rc = write_output(args.svg, write_svg(make_scene(in, r, sum))); rc != kExitOk) return rc;
@@ -104,7 +103,8 @@ Command add_sum_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("sum", "Minkowski sum A + B of two polygon files");
   cmd->footer(
       "Input files: .dat (CGAL text format), .wkt, .geojson/.json; FILE:1 / FILE:2 select a polygon of a\n"
-      "two-polygon .dat file. Both inputs are put on one common grid; output is in the units of the files.\n"
+      "two-polygon .dat file. Both inputs are put on one common grid (scaled, and translated where that\n"
+      "keeps them in range), else summed on the exact rational path; output is in the units of the files.\n"
       "Example: msum sum robot.dat room.dat --format svg -o sum.svg");
   cmd->add_option("A", args->a, "First polygon file (P)")->required()->type_name("FILE");
   cmd->add_option("B", args->b, "Second polygon file (Q)")->required()->type_name("FILE");

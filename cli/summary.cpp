@@ -20,9 +20,10 @@ std::string count(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-std::string describe_input(const PolygonSet& set) {
-  return count(set.polygons().size(), "polygon", "polygons") + ", " +
-         count(set.vertex_count(), "vertex", "vertices") + ", " + count(hole_count(set), "hole", "holes");
+std::string describe_input(const InputMapping& m, std::size_t i) {
+  const std::size_t polygons = m.path == SumPath::Grid ? m.sets[i].polygons().size() : m.exact[i].size();
+  return count(polygons, "polygon", "polygons") + ", " + count(input_vertex_count(m, i), "vertex", "vertices") +
+         ", " + count(input_hole_count(m, i), "hole", "holes");
 }
 
 std::string describe_method(const SumOptions& o) {
@@ -80,9 +81,15 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   const auto& polygons = *s.output;
   const char* names[] = {"P", "Q"};
   for (std::size_t i = 0; i < s.specs.size() && i < 2; ++i)
-    out << "  " << names[i] << "            " << s.specs[i] << ": " << describe_input(s.inputs->sets[i]) << '\n';
-  out << "  grid         scale 10^" << s.inputs->grid.scale_exponent
-      << (s.inputs->grid.snapped ? ", snapped" : ", exact") << '\n';
+    out << "  " << names[i] << "            " << s.specs[i] << ": " << describe_input(s.inputs->mapping, i) << '\n';
+  const InputMapping& m = s.inputs->mapping;
+  if (m.path == SumPath::Grid) {
+    out << "  grid         scale 10^" << m.grid.scale_exponent << (m.grid.snapped ? ", snapped" : ", exact")
+        << (m.translated() ? ", translated" : "") << '\n';
+  } else {
+    out << "  grid         none: exact rational path\n";
+  }
+  if (st.path == SumPath::Rational) out << "  path         rational (slab pieces of its own; decomposition options ignored)\n";
   out << "  method       " << describe_method(*s.options) << '\n';
   out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; "
       << count(st.convex_sums, "convex sum", "convex sums") << ", " << count(st.input_segments, "segment", "segments")

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "msum/boolean.hpp"
 #include "msum/polygon.hpp"
 #include "msum/sum.hpp"
 
@@ -39,6 +40,12 @@ Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptio
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,
                                        const std::string& file_name = "<input>");
 
+/// Most digits a number token may have (numerator and denominator of p/q together, or the
+/// mantissa of a decimal); with exponents limited to |e| <= 1000, every admissible number has
+/// numerator and denominator below 10^11000, so the exact rational path stays computable. A
+/// longer token is ErrorCode::OutOfRange: the one number msum cannot represent (exit status 4).
+inline constexpr std::size_t kMaxNumberDigits = 10000;
+
 /// Largest power of ten --scale accepts (10^18 x |c| must still fit kMaxAbsCoord to be usable),
 /// and the largest one chosen automatically.
 inline constexpr int kMaxScaleExponent = 18;
@@ -70,6 +77,68 @@ Result<PolygonSet> to_polygon_set(const ParsedInput& input, const GridMapping& m
 std::vector<RatPolygonWithHoles> unscale(std::vector<RatPolygonWithHoles> polygons, int scale_exponent);
 RatRing unscale(RatRing ring, int scale_exponent);
 TightSet unscale(TightSet tight, int scale_exponent);
+
+// ---- The workflow of every front end: inputs onto one exact grid, compute, back to input units ----
+
+/// How a command's inputs were mapped: onto one integer grid (scale 10^k, optional snapping, and
+/// an exact integer translation per input when only that keeps them in range), or, when no
+/// grid holds them exactly, validated as exact rationals for the rational path. The grid
+/// coordinates of input i are 10^k x (input) - offsets[i].
+struct InputMapping {
+  SumPath path = SumPath::Grid;
+  GridMapping grid;                  ///< Grid: the common scale and snapping
+  std::vector<RatPoint> offsets;     ///< Grid: per input, integers subtracted on the grid ((0, 0) unless needed)
+  std::vector<PolygonSet> sets;      ///< Grid: each input on the grid, validated
+  std::vector<RatPolygonSet> exact;  ///< Rational: each input in input units, validated (from_rat_rings)
+  std::string reason;                ///< Rational: why no grid holds the inputs (the grid's refusal)
+  bool translated() const;           ///< some offset is not (0, 0)
+};
+
+struct InputMappingOptions {
+  GridOptions grid;
+  /// One offset for all inputs (msum boolean: op(A + t, B + t) = op(A, B) + t holds only for a
+  /// common t); otherwise each input is centred on its own box ((P + a) + (Q + b) = P + Q + a + b).
+  bool common_offset = false;
+  /// Refuse the rational path (ErrorCode OutOfRange / Inexact as choose_grid): for commands
+  /// that have only a grid implementation (msum decompose).
+  bool require_grid = false;
+};
+
+/// Maps parsed inputs (choose_grid first; if it refuses for range or exactness, the same scale
+/// rules with translation; if that does not fit either, the exact rational path) and validates
+/// them. Errors name file, polygon, ring, vertex and the defect; on the translated grid and the
+/// rational path, points are told in input units. Only ErrorCode::Unsupported (a --scale out of
+/// bounds) and invalid input are refused, unless require_grid.
+Result<InputMapping> map_inputs(const std::vector<const ParsedInput*>& inputs, const InputMappingOptions& options);
+
+/// An exact affine map back to input units: v -> (v + offset) / 10^scale_exponent.
+struct UnitMap {
+  int scale_exponent = 0;
+  RatPoint offset;
+  RatPoint operator()(const RatPoint& v) const;
+  RatRing operator()(RatRing ring) const;
+  std::vector<RatRing> operator()(std::vector<RatRing> rings) const;
+  RatPolygonSet operator()(RatPolygonSet set) const;
+  PointsAndSegments operator()(PointsAndSegments set) const;
+  std::vector<std::pair<RatPoint, RatPoint>> operator()(std::vector<std::pair<RatPoint, RatPoint>> edges) const;
+};
+/// The map of input i's grid coordinates, and that of a sum of inputs 0 and 1 (offsets added).
+UnitMap input_units(const InputMapping& mapping, std::size_t input);
+UnitMap sum_units(const InputMapping& mapping);
+
+/// Input i as exact polygons in input units (for pictures and summaries).
+RatPolygonSet input_polygons(const InputMapping& mapping, std::size_t input);
+std::size_t input_vertex_count(const InputMapping& mapping, std::size_t input);
+std::size_t input_hole_count(const InputMapping& mapping, std::size_t input);
+
+/// Inputs 0 + 1 on their path, every part of the result (polygons, tight set, pieces,
+/// arrangement edges) in input units. On the grid path, options.force_rational sends the
+/// inputs (in input units) to the rational path instead; results are the same bytes.
+Result<SumResult> sum_inputs(const InputMapping& mapping, const SumOptions& options);
+
+/// op(input 0, input 1) in input units (boolean_operation needs no grid; on the grid path the
+/// inputs must share one offset: InputMappingOptions::common_offset).
+BooleanResult boolean_inputs(const InputMapping& mapping, BooleanOp op);
 
 // ---- Writing --------------------------------------------------------------------------------
 // Writers take canonical polygons already in output units.

@@ -108,6 +108,14 @@ struct PointsAndSegments {
 /// vertices would remain.
 RatRing without_straight_vertices(const RatRing& ring);
 
+/// Validates exact rational rings as PolygonWithHoles::from_rings does grid rings, with the same
+/// checks, error codes and messages (points printed exactly, "(7/2, -3)"), but no range check:
+/// every rational is admissible. rings[0] is the outer ring; the result is oriented (outer
+/// counter-clockwise, holes clockwise), vertex 0 of each ring kept first. The input of msum's
+/// exact rational path (docs/design/rational.md). O(n log n + k) predicates for k pairs of edges
+/// with overlapping boxes, plus O(n) per pair of holes with overlapping x ranges that never touch.
+Result<RatPolygonWithHoles> from_rat_rings(std::vector<RatRing> rings);
+
 RatRing to_rat_ring(const Ring& ring);
 RatPolygonWithHoles to_rat(const PolygonWithHoles& polygon);
 

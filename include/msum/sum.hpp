@@ -25,6 +25,12 @@ enum class SumMethod { Auto, Decomposition, ReducedConvolution, FullConvolution 
 using TightSet = PointsAndSegments;
 enum class UnionMethod { Arrangement, Incremental, DivideConquer };
 
+/// Where a sum was computed: on the integer grid (the fixed-width fast path, every input vertex
+/// within kMaxAbsCoord after an exact scale and translation) or on the exact rational path
+/// (any rationals; slower, never refused). docs/design/rational.md.
+enum class SumPath { Grid, Rational };
+const char* to_string(SumPath path);  ///< "grid", "rational"
+
 struct SumOptions {
   SumMethod method = SumMethod::Auto;
   DecompositionOptions decomposition_p;
@@ -32,9 +38,13 @@ struct SumOptions {
   UnionMethod union_method = UnionMethod::DivideConquer;  ///< fastest here; Arrangement is the paper's own
   bool keep_details = false;  ///< also return the pieces and the arrangement (for pictures)
   bool tight_set = false;     ///< also compute the tight set (builds the full arrangement: slower)
+  /// Rational operands only: take the exact rational path even where a grid fits (tests compare
+  /// the two paths; benchmarks time them).
+  bool force_rational = false;
 };
 
 struct SumStats {
+  SumPath path = SumPath::Grid;           ///< Rational: the slow path, with its own decomposition
   std::size_t holes_filled = 0;           ///< input holes dropped as covered anyway (hole_filter.cpp)
   std::size_t pieces_p = 0;
   std::size_t pieces_q = 0;
@@ -69,6 +79,19 @@ struct SumResult {
 /// Unsupported for a method not built yet or a decomposition that cannot take an input; an error
 /// about one operand has Error::file "P" or "Q".
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options = {});
+
+/// P + Q for exact rational operands (valid polygons with holes, e.g. from from_rat_rings:
+/// outer rings counter-clockwise, holes clockwise; members may overlap). When an integer scale
+/// (the least common multiple of all denominators) and a translation of each operand to the
+/// centre of its box bring every vertex within kMaxAbsCoord, the sum runs on the grid fast path
+/// with all options, and results (polygons, tight set, pieces, arrangement edges) are mapped back
+/// exactly: (P + a) + (Q + b) = (P + Q) + (a + b), and canonical form is invariant under
+/// translation and positive scaling, so the bytes are those of the grid sum. Otherwise (or with
+/// force_rational) it runs on the exact rational path: each polygon is cut into convex pieces
+/// by horizontal slab chords (src/decompose/rational_slab.hpp; decomposition options are ignored
+/// there, stats.path says Rational), every pair is summed and the union taken as options say,
+/// without the grid path's hole filter. Same errors as the grid overload.
+Result<SumResult> minkowski_sum(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options = {});
 
 /// The union of convex pieces (each counter-clockwise), by the arrangement algorithm: build the
 /// arrangement of all their edges, give every face its coverage count, and return the boundary

@@ -5,6 +5,12 @@
 // choose_grid takes the smallest such k over all inputs (so P and Q share one grid); with --snap
 // and no exact k it takes the largest k <= 9 at which every rounded coordinate is in range.
 // Rounding is to the nearest integer, halves away from zero (so it commutes with negation).
+//
+// map_inputs is the front ends' workflow (DESIGN.md, "Modules"). When choose_grid refuses for
+// range, the same scale rules are tried with each input translated by the integer centre of its
+// box on the grid (or of all inputs' box, for a common offset): exact, and undone on output. When
+// that does not fit either, or no power of ten makes the input exact, the inputs are validated
+// as exact rationals (from_rat_rings) for the rational path: nothing representable is refused.
 #include <algorithm>
 
 #include "io/read_internal.hpp"
@@ -191,7 +197,8 @@ namespace {
 
 /// The rings of polygon `p` of `input` at scale 10^k (rounded when `snapped`), or the coordinate
 /// that does not map.
-Result<std::vector<Ring>> grid_rings(const ParsedInput& input, std::size_t p, int k, bool snapped) {
+Result<std::vector<Ring>> grid_rings(const ParsedInput& input, std::size_t p, int k, bool snapped,
+                                     const mpz_class* offset = nullptr) {
   const mpz_class scale = power_of_ten(k);
   std::vector<Ring> rings;
   for (std::size_t r = 0; r < input.polygons[p].size(); ++r) {
@@ -213,6 +220,7 @@ Result<std::vector<Ring>> grid_rings(const ParsedInput& input, std::size_t p, in
           return coord_error(ErrorCode::Inexact, c,
                              "is not a multiple of 10^-" + std::to_string(k) + " (the grid was chosen without this input)");
         }
+        if (offset) value -= offset[axis];
         if (!in_range(value)) {
           return coord_error(ErrorCode::OutOfRange, c,
                              "is " + value.get_str() + " at scale 10^" + std::to_string(k) + ", outside the exact range " +
@@ -314,6 +322,287 @@ std::vector<RatPolygonWithHoles> unscale(std::vector<RatPolygonWithHoles> polygo
     for (RatRing& h : p.holes) h = unscale(std::move(h), scale_exponent);
   }
   return polygons;
+}
+
+// ---- map_inputs -----------------------------------------------------------------------------
+
+namespace {
+
+// The validation error of polygon `p` told in input units: validation is invariant under the
+// exact scale and translation, so the rational checks find the same defect at the same indices.
+// Falls back to `grid_error` when only rounding (--snap) made the polygon invalid.
+Error invalid_in_input_units(const ParsedInput& input, std::size_t p, Error grid_error, const std::string& grid_note) {
+  Result<RatPolygonWithHoles> exact = from_rat_rings(input.polygons[p]);
+  Error e = exact ? std::move(grid_error) : exact.error();
+  if (exact) e.message += grid_note;
+  e.file = input.file;
+  e.polygon = static_cast<int>(p);
+  if (input.format == ".dat" && e.ring >= 0 && static_cast<std::size_t>(e.ring) < input.polygons[p].size()) {
+    const RatRing& ring = input.polygons[p][static_cast<std::size_t>(e.ring)];
+    if (ring.size() >= 2 && ring.front() == ring.back()) {
+      e.message += "; note that .dat rings are not closed (the edge back to the first vertex is implied): "
+                   "drop the last vertex, which repeats the first";
+    }
+  }
+  return e;
+}
+
+// Integer offsets (per input, or one for all) that centre the inputs' boxes at scale 10^k
+// (rounded when `snap`), if every translated coordinate is then in range.
+std::optional<std::vector<RatPoint>> centre_offsets(const std::vector<const ParsedInput*>& inputs, int k, bool snap,
+                                                    bool common) {
+  const mpz_class scale = power_of_ten(k);
+  const mpz_class bound(static_cast<long>(kMaxAbsCoord));
+  struct Box {
+    std::optional<mpz_class> lo[2], hi[2];
+  };
+  std::vector<Box> boxes(common ? 1 : inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    Box& b = boxes[common ? 0 : i];
+    for (const auto& polygon : inputs[i]->polygons) {
+      for (const RatRing& ring : polygon) {
+        for (const RatPoint& v : ring) {
+          const mpq_class* c[2] = {&v.x(), &v.y()};
+          for (int a = 0; a < 2; ++a) {
+            mpq_class scaled = *c[a] * scale;
+            mpz_class g = scaled.get_den() == 1 ? mpz_class(scaled.get_num()) : round_nearest(scaled);
+            if (scaled.get_den() != 1 && !snap) return std::nullopt;
+            if (!b.lo[a] || g < *b.lo[a]) b.lo[a] = g;
+            if (!b.hi[a] || g > *b.hi[a]) b.hi[a] = g;
+          }
+        }
+      }
+    }
+  }
+  std::vector<RatPoint> offsets;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const Box& b = boxes[common ? 0 : i];
+    if (!b.lo[0]) {
+      offsets.emplace_back(Point{0, 0});
+      continue;
+    }
+    mpz_class mid[2];
+    for (int a = 0; a < 2; ++a) {
+      mpz_class sum = *b.lo[a] + *b.hi[a];
+      mpz_fdiv_q_2exp(mid[a].get_mpz_t(), sum.get_mpz_t(), 1);
+      if (*b.hi[a] - mid[a] > bound || mid[a] - *b.lo[a] > bound) return std::nullopt;
+    }
+    offsets.emplace_back(mpq_class(mid[0]), mpq_class(mid[1]));
+  }
+  return offsets;
+}
+
+// The translated grid: the scale choose_grid would use, with offsets. Exactness first: the
+// exact scale (given or the smallest automatic one); with --snap, then the finest scale that fits.
+std::optional<std::pair<GridMapping, std::vector<RatPoint>>> translated_grid(
+    const std::vector<const ParsedInput*>& inputs, const GridOptions& options, bool common) {
+  bool hopeless = false;
+  int need = 0;
+  for_each_coordinate(inputs, [&](const CoordRef& c) {
+    int k = exact_exponent(*c.value);
+    if (k < 0) hopeless = true;
+    need = std::max(need, k);
+  });
+  std::vector<int> exact_candidates, snap_candidates;
+  if (options.scale_exponent) {
+    if (!hopeless && need <= *options.scale_exponent) exact_candidates.push_back(*options.scale_exponent);
+    if (options.snap) snap_candidates.push_back(*options.scale_exponent);
+  } else {
+    if (!hopeless && need <= kMaxAutoExponent) exact_candidates.push_back(need);
+    if (options.snap)
+      for (int k = kMaxAutoExponent; k >= 0; --k) snap_candidates.push_back(k);
+  }
+  for (int k : exact_candidates) {
+    if (auto offsets = centre_offsets(inputs, k, false, common)) {
+      GridMapping m;
+      m.scale_exponent = k;
+      return std::pair{m, std::move(*offsets)};
+    }
+  }
+  for (int k : snap_candidates) {
+    if (auto offsets = centre_offsets(inputs, k, true, common)) {
+      GridMapping m;
+      m.scale_exponent = k;
+      measure_snap(inputs, k, m);
+      return std::pair{m, std::move(*offsets)};
+    }
+  }
+  return std::nullopt;
+}
+
+mpz_class integer_of(const mpq_class& v) {
+  MSUM_CHECK(v.get_den() == 1);
+  return v.get_num();
+}
+
+}  // namespace
+
+bool InputMapping::translated() const {
+  return std::any_of(offsets.begin(), offsets.end(), [](const RatPoint& o) { return sgn(o.x()) != 0 || sgn(o.y()) != 0; });
+}
+
+Result<InputMapping> map_inputs(const std::vector<const ParsedInput*>& inputs, const InputMappingOptions& options) {
+  InputMapping out;
+  for (const ParsedInput* in : inputs) {
+    if (in->polygons.empty()) return detail::read_error(in->file, "no polygon in the input", -1, -1, -1, ErrorCode::EmptyRing);
+  }
+  Result<GridMapping> grid = choose_grid(inputs, options.grid);
+  if (grid) {
+    out.grid = grid.value();
+    out.offsets.assign(inputs.size(), RatPoint(Point{0, 0}));
+    for (const ParsedInput* in : inputs) {
+      Result<PolygonSet> set = to_polygon_set(*in, out.grid);
+      if (!set) return set.error();
+      out.sets.push_back(std::move(set).value());
+    }
+    return out;
+  }
+  const Error& refusal = grid.error();
+  if (refusal.code != ErrorCode::OutOfRange && refusal.code != ErrorCode::Inexact) return refusal;
+
+  if (auto translated = translated_grid(inputs, options.grid, options.common_offset)) {
+    out.grid = translated->first;
+    out.offsets = std::move(translated->second);
+    const int k = out.grid.scale_exponent;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      const ParsedInput& in = *inputs[i];
+      const mpz_class offset[2] = {integer_of(out.offsets[i].x()), integer_of(out.offsets[i].y())};
+      const std::string note = " (grid coordinates: input multiplied by 10^" + std::to_string(k) +
+                               (out.grid.snapped ? ", rounded" : "") + ", then translated by (" +
+                               mpz_class(-offset[0]).get_str() + ", " + mpz_class(-offset[1]).get_str() + "))";
+      std::vector<PolygonWithHoles> polygons;
+      for (std::size_t p = 0; p < in.polygons.size(); ++p) {
+        auto rings = grid_rings(in, p, k, out.grid.snapped, offset);
+        MSUM_CHECK(rings.ok());  // centre_offsets checked every coordinate
+        Result<PolygonWithHoles> polygon = PolygonWithHoles::from_rings(std::move(rings).value());
+        if (!polygon) return invalid_in_input_units(in, p, polygon.error(), note);
+        polygons.push_back(std::move(polygon).value());
+      }
+      out.sets.emplace_back(std::move(polygons));
+    }
+    return out;
+  }
+  if (options.require_grid) return refusal;
+
+  out.path = SumPath::Rational;
+  out.reason = refusal.describe();
+  for (const ParsedInput* in : inputs) {
+    RatPolygonSet set;
+    for (std::size_t p = 0; p < in->polygons.size(); ++p) {
+      Result<RatPolygonWithHoles> polygon = from_rat_rings(in->polygons[p]);
+      if (!polygon) return invalid_in_input_units(*in, p, polygon.error(), "");
+      set.push_back(std::move(polygon).value());
+    }
+    out.exact.push_back(std::move(set));
+  }
+  return out;
+}
+
+RatPoint UnitMap::operator()(const RatPoint& v) const {
+  const mpz_class scale = power_of_ten(scale_exponent);
+  return RatPoint(mpq_class((v.x() + offset.x()) / scale), mpq_class((v.y() + offset.y()) / scale));
+}
+
+RatRing UnitMap::operator()(RatRing ring) const {
+  for (RatPoint& v : ring) v = (*this)(v);
+  return ring;
+}
+
+std::vector<RatRing> UnitMap::operator()(std::vector<RatRing> rings) const {
+  for (RatRing& r : rings) r = (*this)(std::move(r));
+  return rings;
+}
+
+RatPolygonSet UnitMap::operator()(RatPolygonSet set) const {
+  for (RatPolygonWithHoles& p : set) {
+    p.outer = (*this)(std::move(p.outer));
+    for (RatRing& h : p.holes) h = (*this)(std::move(h));
+  }
+  return set;
+}
+
+PointsAndSegments UnitMap::operator()(PointsAndSegments set) const {
+  set.points = (*this)(std::move(set.points));
+  set.segments = (*this)(std::move(set.segments));
+  return set;
+}
+
+std::vector<std::pair<RatPoint, RatPoint>> UnitMap::operator()(std::vector<std::pair<RatPoint, RatPoint>> edges) const {
+  for (auto& [a, b] : edges) {
+    a = (*this)(a);
+    b = (*this)(b);
+  }
+  return edges;
+}
+
+UnitMap input_units(const InputMapping& m, std::size_t input) {
+  UnitMap u;
+  if (m.path == SumPath::Rational) return u;
+  u.scale_exponent = m.grid.scale_exponent;
+  if (input < m.offsets.size()) u.offset = m.offsets[input];
+  return u;
+}
+
+UnitMap sum_units(const InputMapping& m) {
+  UnitMap u = input_units(m, 0);
+  if (m.path == SumPath::Grid && m.offsets.size() > 1) u.offset = u.offset + m.offsets[1];
+  return u;
+}
+
+RatPolygonSet input_polygons(const InputMapping& m, std::size_t input) {
+  if (m.path == SumPath::Rational) return m.exact[input];
+  RatPolygonSet set;
+  for (const PolygonWithHoles& p : m.sets[input].polygons()) set.push_back(to_rat(p));
+  return input_units(m, input)(std::move(set));
+}
+
+std::size_t input_vertex_count(const InputMapping& m, std::size_t input) {
+  if (m.path == SumPath::Grid) return m.sets[input].vertex_count();
+  std::size_t n = 0;
+  for (const RatPolygonWithHoles& p : m.exact[input]) {
+    n += p.outer.size();
+    for (const RatRing& h : p.holes) n += h.size();
+  }
+  return n;
+}
+
+std::size_t input_hole_count(const InputMapping& m, std::size_t input) {
+  std::size_t n = 0;
+  if (m.path == SumPath::Grid) {
+    for (const PolygonWithHoles& p : m.sets[input].polygons()) n += p.holes().size();
+  } else {
+    for (const RatPolygonWithHoles& p : m.exact[input]) n += p.holes.size();
+  }
+  return n;
+}
+
+Result<SumResult> sum_inputs(const InputMapping& m, const SumOptions& options) {
+  MSUM_CHECK(m.path == SumPath::Rational ? m.exact.size() >= 2 : m.sets.size() >= 2);
+  if (m.path == SumPath::Rational) return minkowski_sum(m.exact[0], m.exact[1], options);
+  if (options.force_rational) return minkowski_sum(input_polygons(m, 0), input_polygons(m, 1), options);
+  Result<SumResult> r = minkowski_sum(m.sets[0], m.sets[1], options);
+  if (!r) return r;
+  SumResult& s = r.value();
+  const UnitMap sum = sum_units(m);
+  s.polygons = sum(std::move(s.polygons));
+  s.tight = sum(std::move(s.tight));
+  s.arrangement_edges = sum(std::move(s.arrangement_edges));
+  s.pieces_p = input_units(m, 0)(std::move(s.pieces_p));
+  s.pieces_q = input_units(m, 1)(std::move(s.pieces_q));
+  return r;
+}
+
+BooleanResult boolean_inputs(const InputMapping& m, BooleanOp op) {
+  if (m.path == SumPath::Rational) return boolean_operation(m.exact[0], m.exact[1], op);
+  MSUM_CHECK(m.offsets.size() >= 2 && m.offsets[0] == m.offsets[1]);
+  RatPolygonSet a, b;
+  for (const PolygonWithHoles& p : m.sets[0].polygons()) a.push_back(to_rat(p));
+  for (const PolygonWithHoles& p : m.sets[1].polygons()) b.push_back(to_rat(p));
+  BooleanResult r = boolean_operation(a, b, op);
+  const UnitMap units = input_units(m, 0);
+  r.polygons = units(std::move(r.polygons));
+  r.degenerate = units(std::move(r.degenerate));
+  return r;
 }
 
 }  // namespace msum

@@ -79,8 +79,8 @@ class DatReader {
     if (!x.value) {
       return read_error(file_,
                         std::string("expected the ") + axis + " coordinate of vertex " + std::to_string(vertex) +
-                            ", found '" + std::string(t.text) + "' (" + x.problem + ") " + where(pos_),
-                        polygon, ring, v);
+                            ", found '" + token_excerpt(t.text) + "' (" + x.problem + ") " + where(pos_),
+                        polygon, ring, v, x.code);
     }
     ++pos_;
     return std::move(*x.value);

@@ -199,7 +199,7 @@ class GeoJsonReader {
           std::string cpath = vpath + "[" + std::to_string(k) + "]";
           if (auto e = expect(&c, Node::Kind::Number, cpath, p, ri, vi)) return e;
           ExactNumber x = parse_exact_number(c.text);
-          if (!x.value) return fail("number '" + c.text + "' at " + cpath + ": " + x.problem, p, ri, vi);
+          if (!x.value) return fail("number '" + token_excerpt(c.text) + "' at " + cpath + ": " + x.problem, p, ri, vi, x.code);
           xy[k] = std::move(*x.value);
         }
         out_ring.emplace_back(std::move(xy[0]), std::move(xy[1]));  // a third coordinate (altitude) is ignored

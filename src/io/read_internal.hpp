@@ -13,12 +13,17 @@ namespace msum::detail {
 /// The exact rational a number token spells, or why it is not one. Accepted: integers
 /// ("-12"), rationals ("7/2", "-7/2"; the denominator is unsigned and non-zero), decimals with
 /// an optional exponent ("0.03", ".5", "5.", "-1.5e3", "2E-2"). Never goes through a double.
-/// Exponents are limited to |e| <= 1000.
+/// Exponents are limited to |e| <= 1000 and tokens to kMaxNumberDigits digits: beyond either
+/// bound a number "cannot be represented at all" (ErrorCode::OutOfRange, exit status 4).
 struct ExactNumber {
   std::optional<mpq_class> value;
   std::string problem;  ///< set when !value: "not a number", "zero denominator", ...
+  ErrorCode code = ErrorCode::Syntax;  ///< OutOfRange for a number beyond the bounds above
 };
 ExactNumber parse_exact_number(std::string_view token);
+
+/// The token itself when short, else its first 24 characters and its length (error messages).
+std::string token_excerpt(std::string_view token);
 
 /// An ErrorCode::Syntax (or other code) error for `file`, located where known.
 Error read_error(const std::string& file, std::string message, int polygon = -1, int ring = -1, int vertex = -1,

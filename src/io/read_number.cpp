@@ -24,8 +24,20 @@ mpz_class power_of_ten(unsigned long k) {
 
 }  // namespace
 
+std::string token_excerpt(std::string_view token) {
+  if (token.size() <= 40) return std::string(token);
+  return std::string(token.substr(0, 24)) + "... (" + std::to_string(token.size()) + " characters)";
+}
+
 ExactNumber parse_exact_number(std::string_view s) {
   ExactNumber out;
+  std::size_t digits_in_token = 0;
+  for (char c : s) digits_in_token += std::isdigit(static_cast<unsigned char>(c)) ? 1 : 0;
+  auto too_long = [&] {
+    out.problem = "a number of more than " + std::to_string(kMaxNumberDigits) + " digits, beyond what msum represents";
+    out.code = ErrorCode::OutOfRange;
+    return out;
+  };
   bool negative = false;
   if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
     negative = s[0] == '-';
@@ -37,6 +49,7 @@ ExactNumber parse_exact_number(std::string_view s) {
       out.problem = "not a number";
       return out;
     }
+    if (digits_in_token > kMaxNumberDigits) return too_long();
     mpz_class d(std::string(den), 10);
     if (d == 0) {
       out.problem = "zero denominator";
@@ -63,7 +76,8 @@ ExactNumber parse_exact_number(std::string_view s) {
       return out;
     }
     if (ex.size() > 4 || std::stol(std::string(ex)) > 1000) {
-      out.problem = "exponent beyond +-1000";
+      out.problem = "exponent beyond +-1000, beyond what msum represents";
+      out.code = ErrorCode::OutOfRange;
       return out;
     }
     exponent = std::stol(std::string(ex));
@@ -77,6 +91,7 @@ ExactNumber parse_exact_number(std::string_view s) {
     out.problem = "not a number";
     return out;
   }
+  if (int_part.size() + frac_part.size() > kMaxNumberDigits) return too_long();
   std::string digits = std::string(int_part) + std::string(frac_part);
   mpz_class m(digits, 10);
   exponent -= static_cast<long>(frac_part.size());

@@ -152,8 +152,8 @@ class WktReader {
         ExactNumber n = parse_exact_number(tokens_[pos_].text);
         if (!n.value) {
           return fail(std::string("expected the ") + axis + " coordinate of vertex " + std::to_string(v) + ", found '" +
-                          std::string(tokens_[pos_].text) + "' (" + n.problem + ") " + where(),
-                      polygon, r, v);
+                          token_excerpt(tokens_[pos_].text) + "' (" + n.problem + ") " + where(),
+                      polygon, r, v, n.code);
         }
         xy[k] = std::move(*n.value);
         ++pos_;

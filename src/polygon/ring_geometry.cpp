@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Exact grid-segment meeting, ray membership and crossing-number point location on grid rings.
+// Exact grid-segment meeting, ray membership and crossing-number point location on grid rings;
+// the same meeting and ray tests on rational points for the exact rational validation.
+#include <cmath>
+#include <limits>
+
 #include "polygon/ring_geometry_internal.hpp"
 
 namespace msum::detail {
@@ -66,6 +70,73 @@ Location locate_point(const Ring& ring, const Point& p) {
     if (b_above ? o == Sign::Positive : o == Sign::Negative) inside = !inside;
   }
   return inside ? Location::Inside : Location::Outside;
+}
+
+RatMeetResult meet(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
+  // Same case analysis as the grid version; positions along the common line compare x when the
+  // line is not vertical, else y.
+  const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    const bool vertical = compare_x(a, b) == Sign::Zero;
+    auto cmp = [&](const RatPoint& u, const RatPoint& v) { return vertical ? compare_y(u, v) : compare_x(u, v); };
+    const RatPoint* a0 = &a;
+    const RatPoint* a1 = &b;
+    const RatPoint* c0 = &c;
+    const RatPoint* c1 = &d;
+    if (cmp(*a0, *a1) == Sign::Positive) std::swap(a0, a1);
+    if (cmp(*c0, *c1) == Sign::Positive) std::swap(c0, c1);
+    const RatPoint* lo = cmp(*a0, *c0) == Sign::Negative ? c0 : a0;
+    const RatPoint* hi = cmp(*a1, *c1) == Sign::Negative ? a1 : c1;
+    const Sign s = cmp(*lo, *hi);
+    if (s == Sign::Positive) return {};
+    if (s == Sign::Negative) return {Meet::Overlap, {}};
+    return {Meet::Touch, *lo};
+  }
+  if (static_cast<int>(o1) * static_cast<int>(o2) > 0) return {};
+  if (static_cast<int>(o3) * static_cast<int>(o4) > 0) return {};
+  if (o1 == Sign::Zero) return {Meet::Touch, c};
+  if (o2 == Sign::Zero) return {Meet::Touch, d};
+  if (o3 == Sign::Zero) return {Meet::Touch, a};
+  if (o4 == Sign::Zero) return {Meet::Touch, b};
+  return {Meet::Cross, {}};
+}
+
+bool on_ray(const RatPoint& p, const RatPoint& r, const RatPoint& q) {
+  if (orientation(p, r, q) != Sign::Zero) return false;
+  return compare_x(q, p) == compare_x(r, p) && compare_y(q, p) == compare_y(r, p);
+}
+
+RatSweepEdge make_sweep_edge(int ring, std::size_t index, const RatPoint& a, const RatPoint& b) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Relative 2^-50 covers the 2^-51 bound of RatPoint and the rounding of this product;
+  // 2^-1000 covers values under the normal range.
+  auto lower = [](double v) {
+    if (!std::isfinite(v)) return v > 0 ? std::numeric_limits<double>::max() : -kInf;
+    return v - std::fabs(v) * 0x1p-50 - 0x1p-1000;
+  };
+  auto upper = [](double v) {
+    if (!std::isfinite(v)) return v < 0 ? std::numeric_limits<double>::lowest() : kInf;
+    return v + std::fabs(v) * 0x1p-50 + 0x1p-1000;
+  };
+  RatSweepEdge e;
+  e.ring = ring;
+  e.index = index;
+  e.a = a;
+  e.b = b;
+  e.xmin = lower(std::min(a.fx(), b.fx()));
+  e.xmax = upper(std::max(a.fx(), b.fx()));
+  e.ymin = lower(std::min(a.fy(), b.fy()));
+  e.ymax = upper(std::max(a.fy(), b.fy()));
+  return e;
+}
+
+std::string point_text(const RatPoint& p) {
+  auto text = [](mpq_class v) {
+    v.canonicalize();
+    return v.get_str();
+  };
+  return "(" + text(p.x()) + ", " + text(p.y()) + ")";
 }
 
 std::string point_text(const Point& p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }

@@ -6,9 +6,11 @@
 // rings touch, compare the directions of each ring there with the other ring's region (an
 // angular wedge test) to reject rings that cross through a shared point and to learn which
 // side each lies on; for ring pairs that never touch, locate one vertex exactly. Rings may
-// touch at isolated points; they may not cross or share a segment.
+// touch at isolated points; they may not cross or share a segment. The same template checks
+// exact rational rings (from_rat_rings, the slow path), with kernel predicates.
 #include <algorithm>
 #include <set>
+#include <type_traits>
 #include <optional>
 
 #include "polygon/ring_geometry_internal.hpp"
@@ -26,10 +28,11 @@ enum class Side { Inside, Outside, Along };
 // neighbour u before it and w after it in A's vertex order. The region of a counter-clockwise
 // ring lies to the left of its travel: the counter-clockwise sweep from w to u; for a clockwise
 // ring, from u to w.
-Side side_of(const Point& p, const Point& u, const Point& w, bool ccw, const Point& q) {
+template <class P>
+Side side_of(const P& p, const P& u, const P& w, bool ccw, const P& q) {
   if (detail::on_ray(p, u, q) || detail::on_ray(p, w, q)) return Side::Along;
-  const Point& a = ccw ? w : u;
-  const Point& b = ccw ? u : w;
+  const P& a = ccw ? w : u;
+  const P& b = ccw ? u : w;
   Sign ab = orientation(p, a, b);
   bool inside;
   if (ab == Sign::Positive) {
@@ -43,12 +46,14 @@ Side side_of(const Point& p, const Point& u, const Point& w, bool ccw, const Poi
 }
 
 // The ring's neighbours of p, where p lies on edge i of the ring (an endpoint or inside it).
+template <class P>
 struct Local {
-  Point u, w;
+  P u, w;
   int vertex = -1;  // index of p in the ring, or -1 when p is inside edge i
 };
 
-Local local_at(const Ring& ring, std::size_t i, const Point& p) {
+template <class P>
+Local<P> local_at(const std::vector<P>& ring, std::size_t i, const P& p) {
   const std::size_t n = ring.size();
   std::size_t j = (i + 1) % n;
   if (ring[i] == p) return {ring[(i + n - 1) % n], ring[j], static_cast<int>(i)};
@@ -56,18 +61,24 @@ Local local_at(const Ring& ring, std::size_t i, const Point& p) {
   return {ring[i], ring[j], -1};
 }
 
+// A ring's bounding box: exact on the grid, conservatively widened doubles for rational rings
+// (every box contains its ring). Overlap of boxes is then a safe filter for both; containment
+// is one only on the grid, so rational rings skip it and go straight to the exact location.
 struct Box {
-  Coord xmin, xmax, ymin, ymax;
+  double xmin, xmax, ymin, ymax;
   bool contains(const Box& o) const { return xmin <= o.xmin && o.xmax <= xmax && ymin <= o.ymin && o.ymax <= ymax; }
 };
 
-Box box_of(const Ring& ring) {
-  Box b{ring[0].x, ring[0].x, ring[0].y, ring[0].y};
-  for (const Point& p : ring) {
-    b.xmin = std::min(b.xmin, p.x);
-    b.xmax = std::max(b.xmax, p.x);
-    b.ymin = std::min(b.ymin, p.y);
-    b.ymax = std::max(b.ymax, p.y);
+template <class P>
+Box box_of(const std::vector<P>& ring) {
+  auto e = detail::make_sweep_edge(0, 0, ring[0], ring[0]);
+  Box b{static_cast<double>(e.xmin), static_cast<double>(e.xmax), static_cast<double>(e.ymin), static_cast<double>(e.ymax)};
+  for (const P& p : ring) {
+    auto f = detail::make_sweep_edge(0, 0, p, p);
+    b.xmin = std::min(b.xmin, static_cast<double>(f.xmin));
+    b.xmax = std::max(b.xmax, static_cast<double>(f.xmax));
+    b.ymin = std::min(b.ymin, static_cast<double>(f.ymin));
+    b.ymax = std::max(b.ymax, static_cast<double>(f.ymax));
   }
   return b;
 }
@@ -83,41 +94,27 @@ Error make_error(ErrorCode code, std::string message, int ring, int vertex) {
 
 std::string ring_name(int r) { return r == 0 ? "the outer ring (ring 0)" : "hole ring " + std::to_string(r); }
 
-std::string edge_of(std::size_t i, const Ring& ring, int r) {
+template <class P>
+std::string edge_of(std::size_t i, const std::vector<P>& ring, int r) {
   return "edge " + edge_text(i, ring.size()) + " of ring " + std::to_string(r);
 }
 
+template <class P>
 struct Touch {
   int r, s;  // r < s
   std::size_t i, j;  // edge of ring r, edge of ring s
-  Point p;
+  P p;
 };
 
-}  // namespace
-
-Result<PolygonWithHoles> PolygonWithHoles::from_rings(std::vector<Ring> rings) {
-  if (rings.empty()) return make_error(ErrorCode::EmptyRing, "no outer ring", 0, -1);
+// Steps 1-3 of the file comment on rings that are each valid on their own; `ccw` is each ring's
+// stored orientation.
+template <class P>
+std::optional<Error> check_rings_together(const std::vector<std::vector<P>>& rings, const std::vector<bool>& ccw) {
+  using Ring = std::vector<P>;
   const int count = static_cast<int>(rings.size());
-  std::vector<Polygon> valid;
-  std::vector<bool> ccw(rings.size());
-  valid.reserve(rings.size());
-  for (int r = 0; r < count; ++r) {
-    Result<Polygon> p = Polygon::from_ring(rings[r]);
-    if (!p) {
-      Error e = p.error();
-      e.ring = r;
-      return e;
-    }
-    ccw[r] = sgn(twice_signed_area(rings[r])) > 0;
-    valid.push_back(std::move(p).value());
-  }
-
-  PolygonWithHoles out(std::move(valid[0]));
-  for (int r = 1; r < count; ++r) out.holes_.push_back(valid[r].reversed());
-  if (count == 1) return out;
 
   // 1. Edges of different rings may only touch at isolated points.
-  std::vector<detail::SweepEdge> edges;
+  std::vector<decltype(detail::make_sweep_edge(0, 0, rings[0][0], rings[0][0]))> edges;
   for (int r = 0; r < count; ++r) {
     const Ring& ring = rings[r];
     for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -125,12 +122,12 @@ Result<PolygonWithHoles> PolygonWithHoles::from_rings(std::vector<Ring> rings) {
     }
   }
   std::optional<Error> found;
-  std::vector<Touch> touches;
-  detail::sweep_edge_pairs(edges, [&](const detail::SweepEdge& e, const detail::SweepEdge& f) {
+  std::vector<Touch<P>> touches;
+  detail::sweep_edge_pairs(edges, [&](const auto& e, const auto& f) {
     if (e.ring == f.ring) return true;
-    const detail::SweepEdge& lo = e.ring < f.ring ? e : f;
-    const detail::SweepEdge& hi = e.ring < f.ring ? f : e;
-    detail::MeetResult m = detail::meet(lo.a, lo.b, hi.a, hi.b);
+    const auto& lo = e.ring < f.ring ? e : f;
+    const auto& hi = e.ring < f.ring ? f : e;
+    const auto m = detail::meet(lo.a, lo.b, hi.a, hi.b);
     if (m.kind == detail::Meet::Disjoint) return true;
     if (m.kind == detail::Meet::Touch) {
       touches.push_back({lo.ring, hi.ring, lo.index, hi.index, m.at});
@@ -144,21 +141,21 @@ Result<PolygonWithHoles> PolygonWithHoles::from_rings(std::vector<Ring> rings) {
                        hi.ring, static_cast<int>(hi.index));
     return false;
   });
-  if (found) return *found;
+  if (found) return found;
 
   // 2. Where two rings touch, neither may pass through the other; the wedges also tell on
   // which side of the other each ring lies.
   std::set<std::pair<int, int>> related;  // ring pairs whose sides a touch decided
-  std::sort(touches.begin(), touches.end(), [](const Touch& a, const Touch& b) {
+  std::sort(touches.begin(), touches.end(), [](const Touch<P>& a, const Touch<P>& b) {
     if (a.s != b.s) return a.s < b.s;
     if (a.r != b.r) return a.r < b.r;
     if (a.j != b.j) return a.j < b.j;
     return a.i < b.i;
   });
-  for (const Touch& t : touches) {
+  for (const Touch<P>& t : touches) {
     const Ring& ra = rings[t.r];
     const Ring& rb = rings[t.s];
-    Local la = local_at(ra, t.i, t.p), lb = local_at(rb, t.j, t.p);
+    Local<P> la = local_at(ra, t.i, t.p), lb = local_at(rb, t.j, t.p);
     Side b1 = side_of(t.p, la.u, la.w, ccw[t.r], lb.u), b2 = side_of(t.p, la.u, la.w, ccw[t.r], lb.w);
     Side a1 = side_of(t.p, lb.u, lb.w, ccw[t.s], la.u), a2 = side_of(t.p, lb.u, lb.w, ccw[t.s], la.w);
     std::string where = " at " + point_text(t.p) + " (" + edge_of(t.j, rb, t.s) + " meets " + edge_of(t.i, ra, t.r) + ")";
@@ -211,7 +208,8 @@ Result<PolygonWithHoles> PolygonWithHoles::from_rings(std::vector<Ring> rings) {
       int r = std::min(order[k], order[l]), s = std::max(order[k], order[l]);
       if (related.count({r, s})) continue;
       for (auto [outer, inner] : {std::pair{r, s}, std::pair{s, r}}) {
-        if (boxes[outer].contains(boxes[inner]) &&
+        const bool may_contain = !std::is_same_v<P, Point> || boxes[outer].contains(boxes[inner]);
+        if (may_contain &&
             detail::locate_point(rings[outer], rings[inner][0]) == Location::Inside) {
           return make_error(ErrorCode::HoleOutside,
                             ring_name(inner) + " lies inside " + ring_name(outer) +
@@ -221,6 +219,61 @@ Result<PolygonWithHoles> PolygonWithHoles::from_rings(std::vector<Ring> rings) {
         }
       }
     }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<PolygonWithHoles> PolygonWithHoles::from_rings(std::vector<Ring> rings) {
+  if (rings.empty()) return make_error(ErrorCode::EmptyRing, "no outer ring", 0, -1);
+  const int count = static_cast<int>(rings.size());
+  std::vector<Polygon> valid;
+  std::vector<bool> ccw(rings.size());
+  valid.reserve(rings.size());
+  for (int r = 0; r < count; ++r) {
+    Result<Polygon> p = Polygon::from_ring(rings[r]);
+    if (!p) {
+      Error e = p.error();
+      e.ring = r;
+      return e;
+    }
+    ccw[r] = sgn(twice_signed_area(rings[r])) > 0;
+    valid.push_back(std::move(p).value());
+  }
+
+  PolygonWithHoles out(std::move(valid[0]));
+  for (int r = 1; r < count; ++r) out.holes_.push_back(valid[r].reversed());
+  if (count == 1) return out;
+  if (auto e = check_rings_together(rings, ccw)) return *e;
+  return out;
+}
+
+Result<RatPolygonWithHoles> from_rat_rings(std::vector<RatRing> rings) {
+  if (rings.empty()) return make_error(ErrorCode::EmptyRing, "no outer ring", 0, -1);
+  const int count = static_cast<int>(rings.size());
+  std::vector<RatRing> valid;
+  std::vector<bool> ccw(rings.size());
+  valid.reserve(rings.size());
+  for (int r = 0; r < count; ++r) {
+    Result<RatRing> ring = detail::validate_rat_ring(rings[r]);
+    if (!ring) {
+      Error e = ring.error();
+      e.ring = r;
+      return e;
+    }
+    ccw[r] = sgn(twice_signed_area(rings[r])) > 0;
+    valid.push_back(std::move(ring).value());
+  }
+  if (count > 1)
+    if (auto e = check_rings_together(rings, ccw)) return *e;
+  RatPolygonWithHoles out;
+  out.outer = std::move(valid[0]);
+  for (int r = 1; r < count; ++r) {
+    RatRing& h = valid[r];
+    std::reverse(h.begin(), h.end());
+    std::rotate(h.begin(), h.end() - 1, h.end());  // clockwise, vertex 0 kept first
+    out.holes.push_back(std::move(h));
   }
   return out;
 }

@@ -4,7 +4,9 @@
 // Checks, in order: empty, coordinate range, fewer than three distinct vertices, zero-length
 // edge, repeated vertex, all vertices collinear, self-intersection. The last one sweeps the
 // edges sorted by min x (ring_geometry_internal.hpp) and decides each candidate pair exactly
-// with grid orientations, so a ring of thousands of vertices takes milliseconds.
+// with grid orientations, so a ring of thousands of vertices takes milliseconds. The checks are
+// templates over the point type: validate_rat_ring runs the same ones on exact rational rings
+// (the slow path, polygon.hpp), with kernel predicates and conservative double boxes.
 #include <algorithm>
 #include <numeric>
 #include <optional>
@@ -41,13 +43,15 @@ std::optional<Error> check_range(const Ring& ring) {
   return std::nullopt;
 }
 
-std::optional<Error> check_duplicates(const Ring& ring) {
+template <class P>
+std::optional<Error> check_duplicates(const std::vector<P>& ring) {
   const std::size_t n = ring.size();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return ring[i] < ring[j]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t i, std::size_t j) { return detail::point_less(ring[i], ring[j]); });
   std::size_t distinct = n == 0 ? 0 : 1;
-  for (std::size_t k = 1; k < n; ++k) distinct += ring[order[k]] != ring[order[k - 1]];
+  for (std::size_t k = 1; k < n; ++k) distinct += !(ring[order[k]] == ring[order[k - 1]]);
   if (distinct < 3) {
     return ring_error(ErrorCode::TooFewVertices,
                       "ring has " + std::to_string(distinct) + (distinct == 1 ? " distinct vertex" : " distinct vertices") +
@@ -90,7 +94,8 @@ std::optional<Error> check_duplicates(const Ring& ring) {
   return std::nullopt;
 }
 
-std::optional<Error> check_collinear(const Ring& ring) {
+template <class P>
+std::optional<Error> check_collinear(const std::vector<P>& ring) {
   for (std::size_t i = 2; i < ring.size(); ++i) {
     if (orientation(ring[0], ring[1], ring[i]) != Sign::Zero) return std::nullopt;
   }
@@ -98,16 +103,17 @@ std::optional<Error> check_collinear(const Ring& ring) {
                     kNoVertex);
 }
 
-std::optional<Error> check_simple(const Ring& ring) {
+template <class P>
+std::optional<Error> check_simple(const std::vector<P>& ring) {
   const std::size_t n = ring.size();
-  std::vector<detail::SweepEdge> edges;
+  std::vector<decltype(detail::make_sweep_edge(0, 0, ring[0], ring[0]))> edges;
   edges.reserve(n);
   for (std::size_t i = 0; i < n; ++i) edges.push_back(detail::make_sweep_edge(0, i, ring[i], ring[(i + 1) % n]));
   std::optional<Error> found;
-  detail::sweep_edge_pairs(edges, [&](const detail::SweepEdge& e, const detail::SweepEdge& f) {
+  detail::sweep_edge_pairs(edges, [&](const auto& e, const auto& f) {
     std::size_t i = std::min(e.index, f.index), j = std::max(e.index, f.index);
     bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-    detail::MeetResult m = detail::meet(e.a, e.b, f.a, f.b);
+    const auto m = detail::meet(e.a, e.b, f.a, f.b);
     if (m.kind == detail::Meet::Disjoint) return true;
     if (adjacent && m.kind != detail::Meet::Overlap) return true;  // they share their common vertex
     std::string ei = edge_text(i, n), ej = edge_text(j, n);
@@ -138,12 +144,36 @@ std::optional<Error> check_simple(const Ring& ring) {
   return found;
 }
 
+// The checks after the range check, common to grid and rational rings.
+template <class P>
+std::optional<Error> check_ring(const std::vector<P>& ring) {
+  if (auto e = check_duplicates(ring)) return e;
+  if (auto e = check_collinear(ring)) return e;
+  return check_simple(ring);
+}
+
+Error empty_ring_error() {
+  return ring_error(ErrorCode::EmptyRing, "ring has no vertices (an unbounded polygon is not supported)", kNoVertex);
+}
+
 }  // namespace
 
-Result<Polygon> Polygon::from_ring(Ring ring) {
-  if (ring.empty()) {
-    return ring_error(ErrorCode::EmptyRing, "ring has no vertices (an unbounded polygon is not supported)", kNoVertex);
+namespace detail {
+
+Result<RatRing> validate_rat_ring(RatRing ring) {
+  if (ring.empty()) return empty_ring_error();
+  if (auto e = check_ring(ring)) return *e;
+  if (!msum::is_counter_clockwise(ring)) {
+    std::reverse(ring.begin(), ring.end());
+    std::rotate(ring.begin(), ring.end() - 1, ring.end());  // keep vertex 0 first
   }
+  return ring;
+}
+
+}  // namespace detail
+
+Result<Polygon> Polygon::from_ring(Ring ring) {
+  if (ring.empty()) return empty_ring_error();
   if (auto e = check_range(ring)) return *e;
   if (auto e = check_duplicates(ring)) return *e;
   if (auto e = check_collinear(ring)) return *e;

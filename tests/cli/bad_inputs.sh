@@ -26,8 +26,7 @@ for f in "${files[@]}"; do
     hole-inside-hole*) want=3 pattern="inside hole|nest" ;;
     hole-crossing* | hole-through*) want=3 pattern="crosses" ;;
     hole-sharing-edge*) want=3 pattern="overlaps" ;;
-    out-of-range*) want=4 pattern="outside the exact range" ;;
-    inexact*) want=4 pattern="no power of ten|--snap" ;;
+    number-too-long*) want=4 pattern="more than 10000 digits" ;;
     *) want="" pattern="." ;;  # undocumented: must still be 3 or 4 with a message
   esac
   run sum "$f" "$TMP/good.dat"
@@ -45,9 +44,14 @@ for f in "${files[@]}"; do
   run decompose "$f" --method slab; expect_rc "$status" "decompose $name"
 done
 
-# Inexact input is accepted with --snap, which reports how far it moved.
-for f in "$DATA"/bad/inexact*; do
-  run sum "$f" "$TMP/good.dat" --snap; expect_rc 0 "$(basename "$f") --snap"
-  expect_err "snapped" "$(basename "$f") --snap reports the snapping"
-done
+# What the grid cannot hold is summed exactly (issue 7 item 5): translated onto the grid, or on the
+# exact rational path; --snap rounds instead and reports how far the input moved. msum decompose
+# has grid methods only and still refuses (4) what no grid holds.
+R="$DATA/regress"
+run sum "$R/integer-beyond-2-31-translated.dat" "$TMP/good.dat"; expect_rc 0 "3000000000 fits translated"
+run sum "$R/third-not-a-decimal.dat" "$TMP/good.dat"; expect_rc 0 "1/3 on the rational path"
+expect_err "exact rational path" "1/3 tells the rational path"
+run sum "$R/third-not-a-decimal.dat" "$TMP/good.dat" --snap; expect_rc 0 "1/3 --snap"
+expect_err "snapped" "1/3 --snap reports the snapping"
+run decompose "$R/third-not-a-decimal.dat" --method slab; expect_rc 4 "decompose 1/3 needs a grid"
 finish

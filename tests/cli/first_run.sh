@@ -70,11 +70,13 @@ expect_err "\(4, 0\).*input multiplied by 10\^1\)" "the defect at the file's own
 
 # "--snap would round to a coarser grid" only when it would help.
 printf '3\n0 0\n2147483.6475 0\n0 1\n' >"$TMP/fine.dat"
-run sum "$TMP/fine.dat" "$B"; expect_rc 4 "fine grid out of range"
-expect_err "outside the exact range.*--snap would round to a coarser grid" "the snap hint where snapping helps"
+# Out of range on every grid: computed exactly on the rational path (no exit 4), with a note that
+# says why, and the snap hint only where snapping would help.
+run sum "$TMP/fine.dat" "$B"; expect_rc 0 "fine grid out of range: the rational path"
+expect_err "outside the exact range.*--snap would round to a coarser grid.*exact rational path" "the snap hint where snapping helps"
 run sum "$TMP/fine.dat" "$B" --snap; expect_rc 0 "--snap helps"
 printf '3\n0 0\n3000000000.5 0\n0 1\n' >"$TMP/huge.dat"
-run sum "$TMP/huge.dat" "$B"; expect_rc 4 "out of range at every scale"
+run sum "$TMP/huge.dat" "$B"; expect_rc 0 "out of range at every scale: the rational path"
 grep -q -- "--snap would" "$TMP/err" && fail "no snap hint when snapping cannot help: $(cat "$TMP/err")"
 expect_err "outside the range even unscaled" "says why snapping cannot help"
 

@@ -22,11 +22,13 @@ printf '1\n4\n0 0\n3/4 0\n3/4 3/4\n0 3/4\n0\n' >"$TMP/half+quarter.dat"
 run sum "$TMP/half.dat" "$TMP/quarter.dat"; expect_rc 0 "decimal + rational squares"
 expect_out_file "$TMP/half+quarter.dat" "0.5-square + 1/4-square = 3/4-square, in input units"
 
-# --scale fixes the grid: a finer one gives the same result; one too coarse fails (4) unless --snap.
+# --scale fixes the grid: a finer one gives the same result; on one too coarse the sum is exact on
+# the rational path (same bytes), or rounded with --snap.
 run sum "$TMP/half.dat" "$TMP/quarter.dat" --scale 3; expect_rc 0 "--scale 3"
 expect_out_file "$TMP/half+quarter.dat" "--scale 3 gives the same result in input units"
-run sum "$TMP/half.dat" "$TMP/quarter.dat" --scale 1; expect_rc 4 "1/4 at --scale 1"
-expect_err "snap" "an inexact coordinate suggests --snap"
+run sum "$TMP/half.dat" "$TMP/quarter.dat" --scale 1; expect_rc 0 "1/4 at --scale 1: the rational path"
+expect_err "snap.*exact rational path" "an inexact coordinate suggests --snap and goes exact"
+expect_out_file "$TMP/half+quarter.dat" "--scale 1 without --snap: the exact result"
 run sum "$TMP/half.dat" "$TMP/quarter.dat" --scale 1 --snap; expect_rc 0 "--scale 1 --snap"
 expect_err "snapped to the grid of 1/10\^1 input units: 3 vertices moved" "--snap reports what moved"
 

@@ -207,7 +207,7 @@ TEST(ReadDat, TrailingToken) {
 }
 
 TEST(ReadDat, OutOfRange) {
-  Error e = load_error(kData + "/bad/out-of-range.dat");
+  Error e = load_error(kData + "/regress/integer-beyond-2-31-translated.dat");
   EXPECT_EQ(e.code, ErrorCode::OutOfRange);
   EXPECT_EQ(e.ring, 0);
   EXPECT_EQ(e.vertex, 1);
@@ -215,7 +215,7 @@ TEST(ReadDat, OutOfRange) {
 }
 
 TEST(ReadDat, InexactThird) {
-  Error e = load_error(kData + "/bad/inexact-third.dat");
+  Error e = load_error(kData + "/regress/third-not-a-decimal.dat");
   EXPECT_EQ(e.code, ErrorCode::Inexact);
   EXPECT_EQ(e.vertex, 1);
   EXPECT_TRUE(has(e.message, "1/3")) << e.message;

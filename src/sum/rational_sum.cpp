@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: Apache-2.0
+// minkowski_sum on exact rational operands: onto the grid by an exact scale and translation when
+// that fits, otherwise the exact rational path (slab pieces, convex sums, the same unions).
+//
+// Grid mapping: L = lcm of every denominator of both operands (the smallest integer scale making
+// all coordinates integers); each operand is then translated by the integer centre of its box,
+// a = -floor((min + max) / 2) per axis, and fits when every translated coordinate is within
+// kMaxAbsCoord. The sum of the mapped operands is (P + Q) L + (a + b); results go back by
+// subtracting a + b and dividing by L, exactly.
+#include <chrono>
+
+#include "decompose/rational_slab.hpp"
+#include "msum/sum.hpp"
+
+namespace msum {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct GridFit {
+  mpz_class scale;
+  Point offset_p, offset_q;  // subtracted on the grid
+  PolygonSet p, q;
+};
+
+template <class Visit>
+void for_each_point(const RatPolygonSet& set, Visit&& visit) {
+  for (const RatPolygonWithHoles& poly : set) {
+    for (const RatPoint& v : poly.outer) visit(v);
+    for (const RatRing& h : poly.holes)
+      for (const RatPoint& v : h) visit(v);
+  }
+}
+
+// The integer centre of the box of `set` scaled by L, or nullopt when its extent does not fit.
+std::optional<Point> centre_offset(const RatPolygonSet& set, const mpz_class& scale) {
+  std::optional<mpz_class> lo[2], hi[2];
+  for_each_point(set, [&](const RatPoint& v) {
+    const mpq_class* c[2] = {&v.x(), &v.y()};
+    for (int a = 0; a < 2; ++a) {
+      mpz_class g = c[a]->get_num() * (scale / c[a]->get_den());
+      if (!lo[a] || g < *lo[a]) lo[a] = g;
+      if (!hi[a] || g > *hi[a]) hi[a] = g;
+    }
+  });
+  if (!lo[0]) return Point{0, 0};
+  Coord off[2];
+  const mpz_class bound(static_cast<long>(kMaxAbsCoord));
+  for (int a = 0; a < 2; ++a) {
+    mpz_class mid;
+    mpz_class sum = *lo[a] + *hi[a];
+    mpz_fdiv_q_2exp(mid.get_mpz_t(), sum.get_mpz_t(), 1);
+    if (*hi[a] - mid > bound || mid - *lo[a] > bound) return std::nullopt;
+    if (!mid.fits_slong_p() || abs(mid) > mpz_class(Coord{1} << 62)) return std::nullopt;
+    off[a] = mid.get_si();
+  }
+  return Point{off[0], off[1]};
+}
+
+Result<PolygonSet> to_grid(const RatPolygonSet& set, const mpz_class& scale, const Point& offset) {
+  std::vector<PolygonWithHoles> polygons;
+  auto grid_ring = [&](const RatRing& ring) {
+    Ring out;
+    out.reserve(ring.size());
+    for (const RatPoint& v : ring) {
+      mpz_class x = v.x().get_num() * (scale / v.x().get_den()) - offset.x;
+      mpz_class y = v.y().get_num() * (scale / v.y().get_den()) - offset.y;
+      out.push_back({x.get_si(), y.get_si()});
+    }
+    return out;
+  };
+  for (const RatPolygonWithHoles& poly : set) {
+    std::vector<Ring> rings{grid_ring(poly.outer)};
+    for (const RatRing& h : poly.holes) rings.push_back(grid_ring(h));
+    Result<PolygonWithHoles> p = PolygonWithHoles::from_rings(std::move(rings));
+    if (!p) return p.error();
+    polygons.push_back(std::move(p).value());
+  }
+  return PolygonSet(std::move(polygons));
+}
+
+std::optional<GridFit> fit_grid(const RatPolygonSet& p, const RatPolygonSet& q) {
+  GridFit fit;
+  fit.scale = 1;
+  for (const RatPolygonSet* set : {&p, &q}) {
+    for_each_point(*set, [&](const RatPoint& v) {
+      mpz_lcm(fit.scale.get_mpz_t(), fit.scale.get_mpz_t(), v.x().get_den_mpz_t());
+      mpz_lcm(fit.scale.get_mpz_t(), fit.scale.get_mpz_t(), v.y().get_den_mpz_t());
+    });
+  }
+  std::optional<Point> op = centre_offset(p, fit.scale), oq = centre_offset(q, fit.scale);
+  if (!op || !oq) return std::nullopt;
+  fit.offset_p = *op;
+  fit.offset_q = *oq;
+  return fit;
+}
+
+// Grid point v back to input units: (v + offset) / scale.
+RatPoint back(const RatPoint& v, const Point& offset, const mpz_class& scale) {
+  return RatPoint(mpq_class((v.x() + offset.x) / scale), mpq_class((v.y() + offset.y) / scale));
+}
+
+RatRing back(RatRing ring, const Point& offset, const mpz_class& scale) {
+  for (RatPoint& v : ring) v = back(v, offset, scale);
+  return ring;
+}
+
+void map_back(SumResult& r, const GridFit& fit) {
+  const Point both = fit.offset_p + fit.offset_q;
+  for (RatPolygonWithHoles& poly : r.polygons) {
+    poly.outer = back(std::move(poly.outer), both, fit.scale);
+    for (RatRing& h : poly.holes) h = back(std::move(h), both, fit.scale);
+  }
+  for (RatPoint& v : r.tight.points) v = back(v, both, fit.scale);
+  for (auto& [a, b] : r.tight.segments) {
+    a = back(a, both, fit.scale);
+    b = back(b, both, fit.scale);
+  }
+  for (ConvexPiece& piece : r.pieces_p) piece = back(std::move(piece), fit.offset_p, fit.scale);
+  for (ConvexPiece& piece : r.pieces_q) piece = back(std::move(piece), fit.offset_q, fit.scale);
+  for (auto& [a, b] : r.arrangement_edges) {
+    a = back(a, both, fit.scale);
+    b = back(b, both, fit.scale);
+  }
+}
+
+std::vector<ConvexPiece> slab_pieces(const RatPolygonSet& set) {
+  std::vector<ConvexPiece> pieces;
+  for (const RatPolygonWithHoles& poly : set) {
+    std::vector<ConvexPiece> more = decompose_detail::rational_slab(poly);
+    pieces.insert(pieces.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+  return pieces;
+}
+
+Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options) {
+  SumResult result;
+  SumStats& stats = result.stats;
+  stats.path = SumPath::Rational;
+  const PredicateCounters before = predicate_counters();
+
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<ConvexPiece> pp = slab_pieces(p), pq = slab_pieces(q);
+  stats.ms_decompose = ms_since(t0);
+  stats.pieces_p = pp.size();
+  stats.pieces_q = pq.size();
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<ConvexPiece> sums;
+  sums.reserve(pp.size() * pq.size());
+  for (const ConvexPiece& a : pp)
+    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));  // j fastest, as the grid path
+  stats.convex_sums = sums.size();
+  stats.ms_convex_sums = ms_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  switch (options.union_method) {
+    case UnionMethod::Arrangement:
+      result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);
+      break;
+    case UnionMethod::DivideConquer:
+      result.polygons = union_divide_conquer(sums, &stats);
+      break;
+    case UnionMethod::Incremental:
+      result.polygons = union_incremental(sums, &stats);
+      break;
+  }
+  stats.ms_union = ms_since(t0);
+  if (options.tight_set) {
+    result.has_tight_set = true;
+    t0 = std::chrono::steady_clock::now();
+    result.tight = tight_set_of_convex(sums);  // no hole was filled: the sums are the whole story
+    stats.ms_tight = ms_since(t0);
+  }
+  for (const RatPolygonWithHoles& poly : result.polygons) {
+    stats.output_vertices += poly.outer.size();
+    for (const RatRing& h : poly.holes) stats.output_vertices += h.size();
+    stats.holes += poly.holes.size();
+  }
+  const PredicateCounters& after = predicate_counters();
+  stats.predicates_filtered = after.filtered - before.filtered;
+  stats.predicates_exact = after.exact - before.exact;
+  stats.constructions = after.constructions - before.constructions;
+  if (options.keep_details) {
+    result.pieces_p = std::move(pp);
+    result.pieces_q = std::move(pq);
+  }
+  return result;
+}
+
+}  // namespace
+
+const char* to_string(SumPath path) { return path == SumPath::Grid ? "grid" : "rational"; }
+
+Result<SumResult> minkowski_sum(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options) {
+  if (options.method == SumMethod::ReducedConvolution || options.method == SumMethod::FullConvolution) {
+    Error e;
+    e.code = ErrorCode::Unsupported;
+    e.message = "the convolution methods are not implemented yet; use --method decomposition";
+    return e;
+  }
+  if (!options.force_rational) {
+    if (std::optional<GridFit> fit = fit_grid(p, q)) {
+      Result<PolygonSet> gp = to_grid(p, fit->scale, fit->offset_p);
+      if (!gp) {
+        Error e = gp.error();
+        e.file = "P";
+        return e;
+      }
+      Result<PolygonSet> gq = to_grid(q, fit->scale, fit->offset_q);
+      if (!gq) {
+        Error e = gq.error();
+        e.file = "Q";
+        return e;
+      }
+      Result<SumResult> r = minkowski_sum(gp.value(), gq.value(), options);
+      if (r) map_back(r.value(), *fit);
+      return r;
+    }
+  }
+  return rational_path(p, q, options);
+}
+
+}  // namespace msum

@@ -88,6 +88,11 @@ class PlanarMap {
   /// consecutive edges share one pool point, so they are recognised by index, without exact
   /// comparisons of constructed points. support(e) indexes rings.vertices (the edge's first vertex).
   PlanarMap(const SupportedRings& rings, const std::vector<RatPoint>& line_points, Options options);
+  /// The same with the line points given by address (callers need not copy them), and the rings
+  /// of several parts at once: part g's rings are all in group g (their own groups are ignored),
+  /// and support(e) indexes the parts' vertices one after another.
+  PlanarMap(const std::vector<const SupportedRings*>& parts, const std::vector<const RatPoint*>& line_points,
+            Options options);
   /// Segments given by index into a point pool, with supports: the internal constructor that the
   /// other three and overlay() use.
   explicit PlanarMap(detail::SplitResult&& split, Options options);

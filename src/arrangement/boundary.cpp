@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
 // Boundary cycles of a region of faces: the edges with the region on one side only, as rings.
-#include <unordered_map>
-
 #include "msum/arrangement.hpp"
 
 namespace msum {
@@ -10,27 +8,28 @@ namespace {
 
 // A face's boundary walk visits a vertex twice where the region touches itself (a hole touching
 // the outer boundary, two holes touching). Cuts such a walk into simple rings: each loop between
-// two visits of one vertex becomes a ring of its own.
+// two visits of one vertex becomes a ring of its own. `at` maps each vertex to its position in
+// the stack (kNone when absent); it comes and goes back all kNone, so one array serves every walk.
 void split_at_repeated_vertices(const std::vector<std::uint32_t>& walk, std::vector<std::vector<std::uint32_t>>& rings,
-                                const std::vector<PlanarMap::Halfedge>& halfedges) {
+                                const std::vector<PlanarMap::Halfedge>& halfedges, std::vector<std::uint32_t>& at) {
   std::vector<std::uint32_t> stack;  // halfedges
-  std::unordered_map<std::uint32_t, std::size_t> at;  // origin vertex -> position in stack
+  stack.reserve(walk.size());
   for (std::uint32_t h : walk) {
     const std::uint32_t v = halfedges[h].origin;
-    auto it = at.find(v);
-    if (it == at.end()) {
-      at.emplace(v, stack.size());
+    if (at[v] == PlanarMap::kNone) {
+      at[v] = static_cast<std::uint32_t>(stack.size());
       stack.push_back(h);
       continue;
     }
-    const std::size_t k = it->second;
+    const std::size_t k = at[v];
     // The loop is stack[k ..] (from v back to v); h leaves v again and takes its place.
     std::vector<std::uint32_t> loop(stack.begin() + static_cast<std::ptrdiff_t>(k), stack.end());
-    for (std::size_t i = k + 1; i < stack.size(); ++i) at.erase(halfedges[stack[i]].origin);
+    for (std::size_t i = k + 1; i < stack.size(); ++i) at[halfedges[stack[i]].origin] = PlanarMap::kNone;
     stack.resize(k);
     stack.push_back(h);
     rings.push_back(std::move(loop));
   }
+  for (std::uint32_t h : stack) at[halfedges[h].origin] = PlanarMap::kNone;
   rings.push_back(std::move(stack));
 }
 
@@ -55,9 +54,11 @@ std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_halfedge_cycles(cons
   };
   std::vector<std::vector<std::uint32_t>> cycles;
   std::vector<char> used(halfedges_.size(), 0);
+  std::vector<std::uint32_t> at(vertices_.size(), kNone);
+  std::vector<std::uint32_t> ring;
   for (std::uint32_t h0 = 0; h0 < halfedges_.size(); ++h0) {
     if (used[h0] || !is_boundary(h0)) continue;
-    std::vector<std::uint32_t> ring;
+    ring.clear();
     std::uint32_t h = h0;
     do {
       used[h] = 1;
@@ -73,7 +74,7 @@ std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_halfedge_cycles(cons
       } while (!is_boundary(g));
       h = g;
     } while (h != h0);
-    split_at_repeated_vertices(ring, cycles, halfedges_);
+    split_at_repeated_vertices(ring, cycles, halfedges_, at);
   }
   return cycles;
 }

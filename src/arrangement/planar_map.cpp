@@ -64,6 +64,8 @@ PlanarMap::PlanarMap(const std::vector<const std::vector<RatPoint>*>& rings, boo
 PlanarMap::PlanarMap(const SupportedRings& rings, const std::vector<RatPoint>& line_points, Options options) {
   MSUM_CHECK(!rings.starts.empty() && rings.starts.back() == rings.vertices.size());
   MSUM_CHECK(rings.groups.size() + 1 == rings.starts.size());
+  std::vector<const RatPoint*> lines(line_points.size());
+  for (std::size_t i = 0; i < lines.size(); ++i) lines[i] = &line_points[i];
   std::vector<RatPoint> pool;
   std::vector<detail::IndexedSegment> indexed;
   pool.reserve(rings.vertices.size());
@@ -74,6 +76,33 @@ PlanarMap::PlanarMap(const SupportedRings& rings, const std::vector<RatPoint>& l
       const SupportedVertex& s = rings.vertices[k];
       pool.push_back(s.point);
       indexed.push_back({k, k + 1 < end ? k + 1 : first, 1, 0, s.line0, s.line1, rings.groups[r]});
+    }
+  }
+  labels_ = options.labels;
+  build(detail::split_segments(std::move(pool), indexed, options, &lines));
+}
+
+PlanarMap::PlanarMap(const std::vector<const SupportedRings*>& parts, const std::vector<const RatPoint*>& line_points,
+                     Options options) {
+  std::size_t total = 0;
+  for (const SupportedRings* rings : parts) {
+    MSUM_CHECK(!rings->starts.empty() && rings->starts.back() == rings->vertices.size());
+    total += rings->vertices.size();
+  }
+  std::vector<RatPoint> pool;
+  std::vector<detail::IndexedSegment> indexed;
+  pool.reserve(total);
+  indexed.reserve(total);
+  for (std::uint32_t g = 0; g < parts.size(); ++g) {
+    const SupportedRings& rings = *parts[g];
+    const auto offset = static_cast<std::uint32_t>(pool.size());
+    for (std::size_t r = 0; r + 1 < rings.starts.size(); ++r) {
+      const std::uint32_t first = offset + rings.starts[r], end = offset + rings.starts[r + 1];
+      for (std::uint32_t k = first; k < end; ++k) {
+        const SupportedVertex& s = rings.vertices[k - offset];
+        pool.push_back(s.point);
+        indexed.push_back({k, k + 1 < end ? k + 1 : first, 1, 0, s.line0, s.line1, g});
+      }
     }
   }
   labels_ = options.labels;

@@ -70,11 +70,11 @@ bool use_sweep(const std::vector<Seg>& segs) {
 }  // namespace
 
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input,
-                           const PlanarMapOptions& options, const std::vector<RatPoint>* lines) {
+                           const PlanarMapOptions& options, const std::vector<const RatPoint*>* lines) {
   const std::uint32_t labels = options.labels;
   const bool drop_cancelled = options.drop_cancelled;
   // A segment's line points: in `lines` when given (they are no vertices), else in the pool.
-  auto line_point = [&](std::uint32_t i) -> const RatPoint& { return lines ? (*lines)[i] : pool[i]; };
+  auto line_point = [&](std::uint32_t i) -> const RatPoint& { return lines ? *(*lines)[i] : pool[i]; };
   SplitResult out;
   out.labels = labels;
   std::vector<Seg> segs;

@@ -44,9 +44,9 @@ struct IndexedSegment {
 /// splits the segments there and merges overlapping pieces, adding up each label's
 /// multiplicities per direction. With `drop_cancelled`, pieces whose multiplicities cancel for
 /// every label are dropped. `pool` holds the endpoints (it is consumed; repeats are allowed).
-/// With `lines`, every segment's line0 and line1 index that array instead of the pool (its points
-/// do not become vertices).
+/// With `lines`, every segment's line0 and line1 index that table of points instead of the pool
+/// (its points do not become vertices; a table of pointers, so callers need not copy points).
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& segments,
-                           const PlanarMapOptions& options, const std::vector<RatPoint>* lines = nullptr);
+                           const PlanarMapOptions& options, const std::vector<const RatPoint*>* lines = nullptr);
 
 }  // namespace msum::detail

@@ -15,10 +15,13 @@
 namespace msum::detail {
 
 SumLines::SumLines(const std::vector<ConvexPiece>& pieces) {
+  std::size_t total = 0;
+  for (const ConvexPiece& p : pieces) total += p.size();
+  points.reserve(total);
   first.reserve(pieces.size() + 1);
   first.push_back(0);
   for (const ConvexPiece& p : pieces) {
-    points.insert(points.end(), p.begin(), p.end());
+    for (const RatPoint& q : p) points.push_back(&q);
     first.push_back(static_cast<std::uint32_t>(points.size()));
   }
 }
@@ -52,7 +55,16 @@ namespace {
 // The covered region's boundary of a map: its halfedge cycles, with runs of collinear edges
 // joined across vertices that no other boundary edge touches (where rings touch, the vertex stays
 // in both, so that edges of one boundary meet only at common ends: see SupportedRings::groups).
-Boundary read_boundary(const PlanarMap& map, const SupportedRings& inputs) {
+Boundary read_boundary(const PlanarMap& map, const std::vector<const Boundary*>& parts) {
+  // support(e) indexes the parts' vertices one after another.
+  auto input_vertex = [&](std::uint32_t k) -> const SupportedVertex& {
+    for (const Boundary* b : parts) {
+      if (k < b->rings.vertices.size()) return b->rings.vertices[k];
+      k -= static_cast<std::uint32_t>(b->rings.vertices.size());
+    }
+    MSUM_CHECK(false);
+    return parts.front()->rings.vertices.front();
+  };
   std::vector<char> covered(map.faces().size());
   for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = map.winding(f, 0) > 0;
   Boundary out;
@@ -78,7 +90,7 @@ Boundary read_boundary(const PlanarMap& map, const SupportedRings& inputs) {
     MSUM_CHECK(start < n);
     for (std::size_t k = 0; k < n;) {
       const std::uint32_t h = cycle[(start + k) % n];
-      const SupportedVertex& line = inputs.vertices[map.support(h / 2)];
+      const SupportedVertex& line = input_vertex(map.support(h / 2));
       std::size_t run = 1;
       while (k + run < n && straight((start + k + run) % n)) ++run;
       const RatPoint& a = v[he[h].origin];
@@ -99,20 +111,18 @@ Boundary read_boundary(const PlanarMap& map, const SupportedRings& inputs) {
 }  // namespace
 
 Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size) {
-  Boundary all;
-  std::size_t total = 0;
-  for (const Boundary* b : parts) total += b->rings.vertices.size();
-  all.rings.vertices.reserve(total);
   // Each part's edges meet only at common vertices: one group per part.
-  for (std::uint32_t g = 0; g < parts.size(); ++g) all.append(*parts[g], g);
-  const PlanarMap map(all.rings, lines.points, PlanarMapOptions{1, true});
+  std::vector<const SupportedRings*> rings;
+  rings.reserve(parts.size());
+  for (const Boundary* b : parts) rings.push_back(&b->rings);
+  const PlanarMap map(rings, lines.points, PlanarMapOptions{1, true});
   if (size) *size = {map.vertex_count(), map.edge_count(), map.bounded_face_count()};
-  return read_boundary(map, all.rings);
+  return read_boundary(map, parts);
 }
 
 std::vector<RatPolygonWithHoles> boundary_polygons(const Boundary& boundary, const SumLines& lines) {
   // The rings of one boundary meet only at common vertices: one group, so no pair is tested.
-  const PlanarMap map(boundary.rings, lines.points, PlanarMapOptions{1, true});
+  const PlanarMap map({&boundary.rings}, lines.points, PlanarMapOptions{1, true});
   std::vector<char> covered(map.faces().size());
   for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = map.winding(f, 0) > 0;
   return map.region_polygons(covered);

@@ -15,8 +15,8 @@ namespace msum::detail {
 /// points[first[i] + k] and the next vertex of piece i. Every boundary edge of every partial
 /// union lies on one of these lines, so the planar map computes its crossings from them.
 struct SumLines {
-  std::vector<RatPoint> points;
-  std::vector<std::uint32_t> first;  ///< piece i's vertices: points[first[i] .. first[i + 1])
+  std::vector<const RatPoint*> points;  ///< into the pieces, which must outlive it (no copies)
+  std::vector<std::uint32_t> first;     ///< piece i's vertices: points[first[i] .. first[i + 1])
   explicit SumLines(const std::vector<ConvexPiece>& pieces);
 };
 

@@ -67,6 +67,40 @@ bool use_sweep(const std::vector<Seg>& segs) {
   return sweep_cost < scan_cost;
 }
 
+// A pool point's double approximation, for sorting: exact for small points (kExactDouble, and
+// kFilterable), within 2^-51 relative when filterable (RatPoint's invariant).
+constexpr std::uint32_t kExactDouble = 1, kFilterable = 2;
+struct PoolKey {
+  double x, y;
+  std::uint32_t index;
+  std::uint32_t flags;
+};
+
+// Sign(a - b) for one coordinate when the approximations prove it, else Zero (undecided, or equal
+// when both are exact). Filter as the kernel's compare_x: |fa - fb| > 2^-50 (|fa| + |fb|) proves
+// the sign, since each approximation is within 2^-51 of its value.
+inline Sign filtered_sign(double a, double b, std::uint32_t fa, std::uint32_t fb) {
+  const double d = a - b;
+  if ((fa & fb & kExactDouble) != 0) return d < 0 ? Sign::Negative : d > 0 ? Sign::Positive : Sign::Zero;
+  if ((fa & fb & kFilterable) == 0) return Sign::Zero;
+  return std::fabs(d) > 0x1p-50 * (std::fabs(a) + std::fabs(b)) ? (d < 0 ? Sign::Negative : Sign::Positive) : Sign::Zero;
+}
+
+// Lexicographic order of two pool points by their keys; Zero when the keys cannot tell (an
+// exact comparison decides) or when both are small and equal.
+inline Sign compare_keys(const PoolKey& a, const PoolKey& b) {
+  const Sign sx = filtered_sign(a.x, b.x, a.flags, b.flags);
+  if (sx != Sign::Zero) return sx;
+  if ((a.flags & b.flags & kExactDouble) == 0) return Sign::Zero;  // x undecided: exact
+  return filtered_sign(a.y, b.y, a.flags, b.flags);
+}
+
+bool same_point(const PoolKey& ka, const PoolKey& kb, const RatPoint& a, const RatPoint& b) {
+  if (compare_keys(ka, kb) != Sign::Zero) return false;
+  if ((ka.flags & kb.flags & kExactDouble) != 0) return true;
+  return compare_xy(a, b) == Sign::Zero;
+}
+
 }  // namespace
 
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input,
@@ -185,18 +219,51 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     }
   }
 
-  // Merge equal points: vertex ids in lexicographic order.
-  std::vector<std::uint32_t> by_xy(pool.size());
-  std::iota(by_xy.begin(), by_xy.end(), 0u);
-  std::sort(by_xy.begin(), by_xy.end(),
-            [&](std::uint32_t i, std::uint32_t j) { return compare_xy(pool[i], pool[j]) == Sign::Negative; });
-  std::vector<std::uint32_t> vertex_of(pool.size());
-  for (std::size_t k = 0; k < by_xy.size(); ++k) {
-    if (k == 0 || compare_xy(out.vertices.back(), pool[by_xy[k]]) != Sign::Zero) {
-      out.vertices.push_back(std::move(pool[by_xy[k]]));
-    }
-    vertex_of[by_xy[k]] = static_cast<std::uint32_t>(out.vertices.size() - 1);
+  // Merge equal points: vertex ids in lexicographic order. Sorted as compact keys (the double
+  // approximations), exact comparisons only where the filter cannot prove the order.
+  std::vector<PoolKey> keys(pool.size());
+  for (std::uint32_t i = 0; i < pool.size(); ++i) {
+    const RatPoint& p = pool[i];
+    keys[i] = {p.fx(), p.fy(), i, p.is_small() ? kExactDouble | kFilterable : p.filterable() ? kFilterable : 0u};
   }
+  std::sort(keys.begin(), keys.end(), [&](const PoolKey& a, const PoolKey& b) {
+    const Sign s = compare_keys(a, b);
+    return (s == Sign::Zero ? compare_xy(pool[a.index], pool[b.index]) : s) == Sign::Negative;
+  });
+  // Permute the pool into sorted order in place (new position k holds old keys[k].index), then
+  // keep the first of each run of equal points: the pool becomes the vertex list, with no second
+  // array of points.
+  std::vector<std::uint32_t> vertex_of(pool.size());
+  {
+    std::vector<std::uint32_t> from(pool.size());
+    for (std::uint32_t k = 0; k < keys.size(); ++k) from[k] = keys[k].index;
+    for (std::uint32_t k = 0; k < from.size(); ++k) {
+      if (from[k] == k) continue;
+      RatPoint held = std::move(pool[k]);
+      std::uint32_t j = k;
+      for (;;) {
+        const std::uint32_t n = from[j];
+        from[j] = j;
+        if (n == k) {
+          pool[j] = std::move(held);
+          break;
+        }
+        pool[j] = std::move(pool[n]);
+        j = n;
+      }
+    }
+    std::uint32_t count = 0;
+    for (std::uint32_t k = 0; k < keys.size(); ++k) {
+      if (k == 0 || !same_point(keys[k - 1], keys[k], pool[count - 1], pool[k])) {
+        if (count != k) pool[count] = std::move(pool[k]);
+        ++count;
+      }
+      vertex_of[keys[k].index] = count - 1;
+    }
+    pool.resize(count);
+  }
+  std::vector<PoolKey>().swap(keys);
+  out.vertices = std::move(pool);
 
   // Cut each segment at its split vertices (ascending ids = along the segment).
   for (auto& s : splits) s.second = vertex_of[s.second];
@@ -223,6 +290,8 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     }
   }
   std::sort(pieces.begin(), pieces.end());
+  out.edges.reserve(pieces.size());
+  out.counts.reserve(pieces.size() * 2 * labels);
   std::vector<std::uint32_t> counts(2 * labels);
   for (std::size_t t = 0; t < pieces.size();) {
     const std::uint64_t key = pieces[t].key;

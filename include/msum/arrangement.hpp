@@ -190,8 +190,9 @@ class PlanarMap {
   std::size_t connected_vertices_ = 0;
   std::size_t candidate_pairs_ = 0;
   std::size_t crossings_ = 0;
-  // Outgoing halfedges of vertex v, counter-clockwise: out_[first_[v] .. first_[v + 1]).
-  std::vector<std::uint32_t> first_, out_, position_;
+  // The outgoing halfedge of smallest angle at each vertex (kNone: no edge). The others follow
+  // clockwise: next(twin(g)) leaves g's origin just clockwise of g.
+  std::vector<std::uint32_t> vertex_out_;
 };
 
 /// The map that the unions and the tight set build (label 0 only).

@@ -63,15 +63,10 @@ std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_halfedge_cycles(cons
     do {
       used[h] = 1;
       ring.push_back(h);
-      // Rotate clockwise around the target from twin(h) to the first boundary halfedge.
-      const std::uint32_t t = halfedges_[h].twin;
-      const std::uint32_t v = halfedges_[t].origin;
-      std::uint32_t k = position_[t];
-      std::uint32_t g;
-      do {
-        k = k == first_[v] ? first_[v + 1] - 1 : k - 1;
-        g = out_[k];
-      } while (!is_boundary(g));
+      // Rotate clockwise around the target from twin(h) to the first boundary halfedge: next(h)
+      // is the first one clockwise, and next(twin(g)) follows g.
+      std::uint32_t g = halfedges_[h].next;
+      while (!is_boundary(g)) g = halfedges_[halfedges_[g].twin].next;
       h = g;
     } while (h != h0);
     split_at_repeated_vertices(ring, cycles, halfedges_, at);

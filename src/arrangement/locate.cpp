@@ -94,7 +94,7 @@ MapLocation PlanarMap::locate(const RatPoint& p) const {
   const auto it = std::lower_bound(vertices_.begin(), vertices_.end(), p, RatPointLess{});
   if (it != vertices_.end() && compare_xy(*it, p) == Sign::Zero) {
     const auto vi = static_cast<std::uint32_t>(it - vertices_.begin());
-    if (first_[vi + 1] > first_[vi]) return {MapLocation::Kind::Vertex, vi};
+    if (vertex_out_[vi] != kNone) return {MapLocation::Kind::Vertex, vi};
   }
   for (std::uint32_t e = 0; e < edge_count(); ++e) {
     if (in_segment_interior(p, vertices_[halfedges_[2 * e].origin], vertices_[halfedges_[2 * e + 1].origin])) {
@@ -124,7 +124,7 @@ RatPoint PlanarMap::interior_point(std::uint32_t face) const {
   // most as far from a-b as c, so the open segment v-c meets none, and its midpoint is inside.
   const RatPoint* c = nullptr;
   for (std::uint32_t w = 0; w < vertices_.size(); ++w) {
-    if (w == vi || w == ai || w == bi || first_[w + 1] == first_[w]) continue;
+    if (w == vi || w == ai || w == bi || vertex_out_[w] == kNone) continue;
     const RatPoint& p = vertices_[w];
     if (orientation(v, a, p) == Sign::Negative || orientation(a, b, p) == Sign::Negative ||
         orientation(b, v, p) == Sign::Negative) {

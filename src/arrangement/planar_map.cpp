@@ -138,7 +138,18 @@ PlanarMap PlanarMap::overlay(const PlanarMap& a, const PlanarMap& b, bool drop_c
 }
 
 std::vector<std::uint32_t> PlanarMap::outgoing(std::uint32_t v) const {
-  return {out_.begin() + first_[v], out_.begin() + first_[v + 1]};
+  // From the smallest angle, clockwise (next(twin(g)) follows g clockwise around its origin)
+  // visits the largest angle next: reversing all but the first gives counter-clockwise order.
+  std::vector<std::uint32_t> out;
+  const std::uint32_t s = vertex_out_[v];
+  if (s == kNone) return out;
+  std::uint32_t g = s;
+  do {
+    out.push_back(g);
+    g = halfedges_[halfedges_[g].twin].next;
+  } while (g != s);
+  std::reverse(out.begin() + 1, out.end());
+  return out;
 }
 
 void PlanarMap::build(detail::SplitResult&& split) {
@@ -148,61 +159,67 @@ void PlanarMap::build(detail::SplitResult&& split) {
   counts_ = std::move(split.counts);
   const std::size_t nv = vertices_.size();
   const std::size_t ne = split.edges.size();
+  const auto nh = static_cast<std::uint32_t>(2 * ne);
   const std::uint32_t labels = labels_;
 
-  halfedges_.resize(2 * ne);
+  halfedges_.resize(nh);
   supports_.resize(ne);
-  std::vector<std::uint32_t> degree(nv + 1, 0);
+  // Outgoing halfedges per vertex (CSR: out[first[v] .. first[v + 1])), sorted counter-clockwise
+  // by direction. Temporary: afterwards next and twin give the rotation around a vertex.
+  std::vector<std::uint32_t> first(nv + 1, 0);
   for (std::size_t e = 0; e < ne; ++e) {
     const detail::SplitEdge& se = split.edges[e];
     const auto d0 = static_cast<std::int32_t>(counts_[e * labels * 2]) - static_cast<std::int32_t>(counts_[e * labels * 2 + 1]);
     halfedges_[2 * e] = {se.u, static_cast<std::uint32_t>(2 * e + 1), 0, kNone, d0, kUnset};
     halfedges_[2 * e + 1] = {se.v, static_cast<std::uint32_t>(2 * e), 0, kNone, -d0, kUnset};
     supports_[e] = se.support;
-    ++degree[se.u];
-    ++degree[se.v];
+    ++first[se.u + 1];
+    ++first[se.v + 1];
   }
-  // Outgoing halfedges per vertex (CSR), sorted counter-clockwise by direction.
-  for (std::size_t v = 0; v < nv; ++v) connected_vertices_ += degree[v] > 0;
-  std::vector<std::uint32_t> first(nv + 1, 0);
-  for (std::size_t v = 0; v < nv; ++v) first[v + 1] = first[v] + degree[v];
-  std::vector<std::uint32_t> out(2 * ne);
-  {
-    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-    for (std::uint32_t h = 0; h < 2 * ne; ++h) out[fill[halfedges_[h].origin]++] = h;
-  }
-  std::vector<std::uint32_t> position(2 * ne);
+  std::vector<detail::SplitEdge>().swap(split.edges);
+  connected_vertices_ = 0;
   for (std::size_t v = 0; v < nv; ++v) {
-    auto begin = out.begin() + first[v], end = out.begin() + first[v + 1];
+    connected_vertices_ += first[v + 1] > 0;
+    first[v + 1] += first[v];
+  }
+  std::vector<std::uint32_t> out(nh);
+  for (std::uint32_t h = 0; h < nh; ++h) out[first[halfedges_[h].origin]++] = h;  // first[v] ends at first[v + 1]
+  for (std::size_t v = nv; v > 0; --v) first[v] = first[v - 1];
+  first[0] = 0;
+  vertex_out_.assign(nv, kNone);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const std::uint32_t b = first[v], end = first[v + 1];
+    if (b == end) continue;
     const RatPoint& o = vertices_[v];
-    std::sort(begin, end, [&](std::uint32_t h1, std::uint32_t h2) {
-      return compare_angle(o, vertices_[target(h1)], vertices_[target(h2)]) == Sign::Negative;
-    });
-    for (std::uint32_t k = first[v]; k < first[v + 1]; ++k) position[out[k]] = k;
+    if (end - b == 2) {
+      if (compare_angle(o, vertices_[target(out[b + 1])], vertices_[target(out[b])]) == Sign::Negative) {
+        std::swap(out[b], out[b + 1]);
+      }
+    } else if (end - b > 2) {
+      std::sort(out.begin() + b, out.begin() + end, [&](std::uint32_t h1, std::uint32_t h2) {
+        return compare_angle(o, vertices_[target(h1)], vertices_[target(h2)]) == Sign::Negative;
+      });
+    }
+    vertex_out_[v] = out[b];
+    // next of the halfedge arriving along twin(out[k]) leaves v just clockwise of out[k].
+    for (std::uint32_t k = b; k < end; ++k) halfedges_[halfedges_[out[k]].twin].next = out[k == b ? end - 1 : k - 1];
   }
-  for (std::uint32_t h = 0; h < 2 * ne; ++h) {
-    const std::uint32_t t = halfedges_[h].twin;
-    const std::uint32_t v = halfedges_[t].origin;
-    const std::uint32_t k = position[t];
-    halfedges_[h].next = out[k == first[v] ? first[v + 1] - 1 : k - 1];
-  }
-  first_ = std::move(first);
-  out_ = std::move(out);
-  position_ = std::move(position);
+  std::vector<std::uint32_t>().swap(out);
+  std::vector<std::uint32_t>().swap(first);
 
-  // Face cycles.
-  std::vector<std::uint32_t> cycle_of(2 * ne, kNone);
+  // Face cycles: each halfedge's face field holds its cycle's index until faces are numbered.
   std::vector<std::uint32_t> cycle_start;
-  for (std::uint32_t h = 0; h < 2 * ne; ++h) {
-    if (cycle_of[h] != kNone) continue;
+  for (std::uint32_t h = 0; h < nh; ++h) {
+    if (halfedges_[h].face != kNone) continue;
     const auto c = static_cast<std::uint32_t>(cycle_start.size());
     cycle_start.push_back(h);
     std::uint32_t g = h;
     do {
-      cycle_of[g] = c;
+      halfedges_[g].face = c;
       g = halfedges_[g].next;
     } while (g != h);
   }
+  const auto cycle_of = [&](std::uint32_t h) { return halfedges_[h].face; };
 
   // Components in order of their smallest vertex, and the outer cycle of each.
   std::vector<std::uint32_t> component_vertex;  // smallest vertex of each component
@@ -212,60 +229,79 @@ void PlanarMap::build(detail::SplitResult&& split) {
     std::vector<char> seen(nv, 0);
     std::vector<std::uint32_t> stack;
     for (std::uint32_t p = 0; p < nv; ++p) {
-      if (seen[p] || degree[p] == 0) continue;
+      if (seen[p] || vertex_out_[p] == kNone) continue;
       stack.assign(1, p);
       seen[p] = 1;
       while (!stack.empty()) {
         const std::uint32_t v = stack.back();
         stack.pop_back();
-        for (std::uint32_t k = first_[v]; k < first_[v + 1]; ++k) {
-          const std::uint32_t w = target(out_[k]);
+        const std::uint32_t s = vertex_out_[v];
+        std::uint32_t g = s;
+        do {
+          const std::uint32_t w = target(g);
           if (!seen[w]) {
             seen[w] = 1;
             stack.push_back(w);
           }
-        }
+          g = halfedges_[halfedges_[g].twin].next;
+        } while (g != s);
       }
       // All edges at p point east (or north): the outer side lies between the halfedge of largest
       // angle below pi and the next one counter-clockwise; the cycle on its left is the outer one.
-      std::uint32_t h_outer = out_[first_[p + 1] - 1];
-      for (std::uint32_t k = first_[p]; k < first_[p + 1]; ++k) {
-        const RatPoint& t = vertices_[target(out_[k])];
+      // Upper halfedges (angle in [0, pi)) have the smallest angles here. Clockwise from the
+      // largest angle, the first upper one met is the largest upper; with none, the largest of all.
+      const std::uint32_t s = vertex_out_[p];
+      auto upper = [&](std::uint32_t h) {
+        const RatPoint& t = vertices_[target(h)];
         const Sign dy = compare_y(t, vertices_[p]);
-        const bool upper = dy == Sign::Positive || (dy == Sign::Zero && compare_x(t, vertices_[p]) == Sign::Positive);
-        if (upper) h_outer = out_[k];
+        return dy == Sign::Positive || (dy == Sign::Zero && compare_x(t, vertices_[p]) == Sign::Positive);
+      };
+      std::uint32_t h_outer = kNone;
+      std::uint32_t g = halfedges_[halfedges_[s].twin].next;  // the largest angle
+      for (;;) {
+        if (upper(g)) {
+          h_outer = g;
+          break;
+        }
+        if (g == s) break;
+        g = halfedges_[halfedges_[g].twin].next;
       }
-      MSUM_CHECK(!is_outer_cycle[cycle_of[h_outer]]);
-      is_outer_cycle[cycle_of[h_outer]] = 1;
+      if (h_outer == kNone) h_outer = halfedges_[halfedges_[s].twin].next;
+      MSUM_CHECK(!is_outer_cycle[cycle_of(h_outer)]);
+      is_outer_cycle[cycle_of(h_outer)] = 1;
       component_vertex.push_back(p);
       component_outer.push_back(h_outer);
     }
   }
   components_ = component_vertex.size();
+  // The face containing each component: ray shooting from its smallest vertex (batched), before
+  // the cycle indices in the face fields give way to faces.
+  std::vector<std::uint32_t> hit_cycle(components_, kNone);
+  if (components_ > 1) {
+    std::vector<RatPoint> origins;
+    origins.reserve(components_ - 1);
+    for (std::size_t c = 1; c < components_; ++c) origins.push_back(vertices_[component_vertex[c]]);
+    const std::vector<std::uint32_t> hits = detail::shoot_west(*this, origins);
+    for (std::size_t c = 1; c < components_; ++c) hit_cycle[c] = hits[c - 1] == kNone ? kNone : cycle_of(hits[c - 1]);
+  }
 
   // Bounded faces, one per non-outer cycle, in cycle order.
-  faces_.assign(1, Face{});
+  faces_.clear();
+  faces_.reserve(cycle_start.size() - components_ + 1);
+  faces_.push_back(Face{});
   std::vector<std::uint32_t> face_of_cycle(cycle_start.size(), kNone);
   for (std::uint32_t c = 0; c < cycle_start.size(); ++c) {
     if (is_outer_cycle[c]) continue;
     face_of_cycle[c] = static_cast<std::uint32_t>(faces_.size());
     faces_.push_back(Face{cycle_start[c], 0, 0});
   }
-  for (std::uint32_t h = 0; h < 2 * ne; ++h) halfedges_[h].face = face_of_cycle[cycle_of[h]];
-
-  // The face containing each component: ray shooting from its smallest vertex (batched).
   std::vector<std::uint32_t> containing(components_, 0);
   if (components_ > 1) {
-    std::vector<RatPoint> origins;
-    origins.reserve(components_ - 1);
-    for (std::size_t c = 1; c < components_; ++c) origins.push_back(vertices_[component_vertex[c]]);
-    const std::vector<std::uint32_t> hits = detail::shoot_west(*this, origins);
     std::vector<std::uint32_t> component_of_cycle(cycle_start.size(), kNone);
-    for (std::uint32_t c = 0; c < components_; ++c) component_of_cycle[cycle_of[component_outer[c]]] = c;
+    for (std::uint32_t c = 0; c < components_; ++c) component_of_cycle[cycle_of(component_outer[c])] = c;
     for (std::size_t c = 1; c < components_; ++c) {
-      const std::uint32_t h = hits[c - 1];
-      if (h == kNone) continue;  // nothing to the west: the unbounded face
-      const std::uint32_t cycle = cycle_of[h];
+      const std::uint32_t cycle = hit_cycle[c];
+      if (cycle == kNone) continue;  // nothing to the west: the unbounded face
       if (!is_outer_cycle[cycle]) {
         containing[c] = face_of_cycle[cycle];
       } else {
@@ -276,6 +312,9 @@ void PlanarMap::build(detail::SplitResult&& split) {
       }
     }
   }
+  for (std::uint32_t h = 0; h < nh; ++h) halfedges_[h].face = face_of_cycle[cycle_of(h)];
+  std::vector<std::uint32_t>().swap(face_of_cycle);
+  std::vector<std::uint32_t>().swap(cycle_start);
   for (std::size_t c = 0; c < components_; ++c) {
     std::uint32_t g = component_outer[c];
     const std::uint32_t f = containing[c];
@@ -290,6 +329,7 @@ void PlanarMap::build(detail::SplitResult&& split) {
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return containing[x] < containing[y]; });
     hole_halfedges_.clear();
+    hole_halfedges_.reserve(components_);
     for (std::uint32_t c : order) {
       Face& f = faces_[containing[c]];
       if (f.hole_count == 0) f.first_hole = static_cast<std::uint32_t>(hole_halfedges_.size());
@@ -298,24 +338,16 @@ void PlanarMap::build(detail::SplitResult&& split) {
     }
   }
 
-  // Windings of every label, from the unbounded face across edges.
+  // Windings of every label, from the unbounded face across edges. A face's halfedges are its
+  // outer cycle and its holes' cycles, walked by next.
   windings_.assign(faces_.size() * labels, kUnset);
   for (std::uint32_t l = 0; l < labels; ++l) windings_[l] = 0;
   std::vector<std::uint32_t> queue{0};
-  std::vector<std::uint32_t> face_first(faces_.size() + 1, 0), face_list(2 * ne);
-  for (std::uint32_t h = 0; h < 2 * ne; ++h) ++face_first[halfedges_[h].face + 1];
-  for (std::size_t f = 0; f < faces_.size(); ++f) face_first[f + 1] += face_first[f];
-  {
-    std::vector<std::uint32_t> fill(face_first.begin(), face_first.end() - 1);
-    for (std::uint32_t h = 0; h < 2 * ne; ++h) face_list[fill[halfedges_[h].face]++] = h;
-  }
   std::vector<char> reached(faces_.size(), 0);
   reached[0] = 1;
-  while (!queue.empty()) {
-    const std::uint32_t f = queue.back();
-    queue.pop_back();
-    for (std::uint32_t k = face_first[f]; k < face_first[f + 1]; ++k) {
-      const std::uint32_t h = face_list[k];
+  auto cross_cycle = [&](std::uint32_t f, std::uint32_t start) {
+    std::uint32_t h = start;
+    do {
       const std::uint32_t e = h / 2;
       const bool forward_half = (h & 1u) == 0;
       const std::uint32_t g = halfedges_[halfedges_[h].twin].face;
@@ -334,11 +366,19 @@ void PlanarMap::build(detail::SplitResult&& split) {
         reached[g] = 1;
         queue.push_back(g);
       }
-    }
+      h = halfedges_[h].next;
+    } while (h != start);
+  };
+  while (!queue.empty()) {
+    const std::uint32_t f = queue.back();
+    queue.pop_back();
+    const Face& face = faces_[f];
+    if (face.outer != kNone) cross_cycle(f, face.outer);
+    for (std::uint32_t k = 0; k < face.hole_count; ++k) cross_cycle(f, hole_halfedges_[face.first_hole + k]);
   }
   for (std::size_t f = 0; f < faces_.size(); ++f) MSUM_CHECK(reached[f]);
   if (!windings_defined_) std::fill(windings_.begin(), windings_.end(), 0);
-  for (std::uint32_t h = 0; h < 2 * ne; ++h) halfedges_[h].coverage = windings_[halfedges_[h].face * labels];
+  for (std::uint32_t h = 0; h < nh; ++h) halfedges_[h].coverage = windings_[halfedges_[h].face * labels];
 }
 
 }  // namespace msum

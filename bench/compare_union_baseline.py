@@ -43,6 +43,14 @@ def run(msum, a, b, args):
     return j["ms_union"], j["area"]
 
 
+def peak_kb(msum, a, b, args):
+    cmd = ["/usr/bin/time", "-f", "%M", msum, "bench", a, b, "--repeat", "1", "--union", args.union]
+    if args.decomposition:
+        cmd += ["--decomposition", args.decomposition]
+    err = subprocess.run(cmd, capture_output=True, text=True, check=True).stderr
+    return int(err.strip().splitlines()[-1])
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("old")
@@ -50,11 +58,13 @@ def main():
     p.add_argument("--rounds", type=int, default=5)
     p.add_argument("--union", default="divide-conquer")
     p.add_argument("--decomposition", default="")
+    p.add_argument("--memory", action="store_true")
     p.add_argument("pairs", nargs="*")
     args = p.parse_args()
     pairs = [tuple(s.split(" ", 1)) for s in args.pairs] if args.pairs else default_pairs()
-    print(f"| pair | old ms_union | new ms_union | old / new |")
-    print(f"| --- | ---: | ---: | ---: |")
+    mem_head = " old peak KB | new peak KB |" if args.memory else ""
+    print(f"| pair | old ms_union | new ms_union | old / new |{mem_head}")
+    print(f"| --- | ---: | ---: | ---: |" + (" ---: | ---: |" if args.memory else ""))
     ratios = []
     for a, b in pairs:
         old, new = [], []
@@ -67,12 +77,17 @@ def main():
                 ms, area = run(msum, a, b, args)
                 sink.append(ms)
                 areas.add(area)
+        mem = ""
+        if args.memory:
+            ko = min(peak_kb(args.old, a, b, args) for _ in range(args.rounds))
+            kn = min(peak_kb(args.new, a, b, args) for _ in range(args.rounds))
+            mem = f" {ko} | {kn} |"
         mo, mn = statistics.median(old), statistics.median(new)
         ratio = mo / mn if mn > 0 else float("inf")
         ratios.append(ratio)
         name = f"{os.path.basename(a)} + {os.path.basename(b)}"
         note = "" if len(areas) == 1 else " (AREAS DIFFER)"
-        print(f"| {name}{note} | {mo:.3f} | {mn:.3f} | {ratio:.2f} |")
+        print(f"| {name}{note} | {mo:.3f} | {mn:.3f} | {ratio:.2f} |{mem}")
         sys.stdout.flush()
     print(f"\nmedian old / new: {statistics.median(ratios):.2f} over {len(ratios)} pairs ({args.union})")
 

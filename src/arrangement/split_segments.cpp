@@ -289,6 +289,8 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
       pieces.push_back({(static_cast<std::uint64_t>(cut[t]) << 32) | cut[t + 1], i});
     }
   }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(splits);  // done with: lower the peak
+  std::vector<std::uint32_t>().swap(vertex_of);
   std::sort(pieces.begin(), pieces.end());
   out.edges.reserve(pieces.size());
   out.counts.reserve(pieces.size() * 2 * labels);

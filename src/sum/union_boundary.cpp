@@ -110,13 +110,20 @@ Boundary read_boundary(const PlanarMap& map, const std::vector<const Boundary*>&
 
 }  // namespace
 
-Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size) {
+Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size,
+                          std::vector<RatPolygonWithHoles>* polygons) {
   // Each part's edges meet only at common vertices: one group per part.
   std::vector<const SupportedRings*> rings;
   rings.reserve(parts.size());
   for (const Boundary* b : parts) rings.push_back(&b->rings);
   const PlanarMap map(rings, lines.points, PlanarMapOptions{1, true});
   if (size) *size = {map.vertex_count(), map.edge_count(), map.bounded_face_count()};
+  if (polygons) {
+    std::vector<char> covered(map.faces().size());
+    for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = map.winding(f, 0) > 0;
+    *polygons = map.region_polygons(covered);
+    return {};
+  }
   return read_boundary(map, parts);
 }
 

@@ -32,14 +32,17 @@ struct MergeStats {
   }
 };
 
-Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats& ms) {
+// With `polygons` (the last merge), they receive the union when a map is built (the returned
+// boundary is then empty), which saves building one more map of the final boundary.
+Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats& ms,
+               std::vector<RatPolygonWithHoles>* polygons = nullptr) {
   if (a.box.disjoint(b.box)) {
     // Disjoint boxes: the union's boundary is both boundaries as they are.
     a.append(b, 0);  // rings from both keep meeting at common vertices only
     return a;
   }
   detail::ArrangementSize size;
-  Boundary out = detail::merge_boundaries({&a, &b}, lines, &size);
+  Boundary out = detail::merge_boundaries({&a, &b}, lines, &size, polygons);
   ms.note(size);
   return out;
 }
@@ -48,7 +51,7 @@ Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats
 constexpr std::size_t kLeafPieces = 4;
 
 Boundary unite(const std::vector<ConvexPiece>& pieces, const detail::SumLines& lines, std::size_t lo, std::size_t hi,
-               MergeStats& ms) {
+               MergeStats& ms, std::vector<RatPolygonWithHoles>* polygons = nullptr) {
   if (hi - lo == 1) return detail::piece_boundary(lines, pieces, lo);  // a convex sum is its own boundary
   if (hi - lo <= kLeafPieces) {
     std::vector<Boundary> group;
@@ -56,12 +59,12 @@ Boundary unite(const std::vector<ConvexPiece>& pieces, const detail::SumLines& l
     std::vector<const Boundary*> parts;
     for (const Boundary& b : group) parts.push_back(&b);
     detail::ArrangementSize size;
-    Boundary out = detail::merge_boundaries(parts, lines, &size);
+    Boundary out = detail::merge_boundaries(parts, lines, &size, polygons);
     ms.note(size);
     return out;
   }
   const std::size_t mid = lo + (hi - lo) / 2;
-  return merge(unite(pieces, lines, lo, mid, ms), unite(pieces, lines, mid, hi, ms), lines, ms);
+  return merge(unite(pieces, lines, lo, mid, ms), unite(pieces, lines, mid, hi, ms), lines, ms, polygons);
 }
 
 void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const MergeStats& ms) {
@@ -81,8 +84,10 @@ std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPi
   if (pieces.empty()) return {};
   const detail::SumLines lines(pieces);
   MergeStats ms;
-  const Boundary boundary = unite(pieces, lines, 0, pieces.size(), ms);
+  std::vector<RatPolygonWithHoles> polygons;
+  const Boundary boundary = unite(pieces, lines, 0, pieces.size(), ms, &polygons);
   fill_stats(stats, pieces, ms);
+  if (boundary.rings.vertices.empty()) return polygons;  // the last merge built them
   return detail::boundary_polygons(boundary, lines);
 }
 

@@ -15,8 +15,8 @@ namespace msum::detail {
 /// points[first[i] + k] and the next vertex of piece i. Every boundary edge of every partial
 /// union lies on one of these lines, so the planar map computes its crossings from them.
 struct SumLines {
-  std::vector<RatPoint> points;
-  std::vector<std::uint32_t> first;  ///< piece i's vertices: points[first[i] .. first[i + 1])
+  std::vector<const RatPoint*> points;  ///< into the pieces, which must outlive it (no copies)
+  std::vector<std::uint32_t> first;     ///< piece i's vertices: points[first[i] .. first[i + 1])
   explicit SumLines(const std::vector<ConvexPiece>& pieces);
 };
 
@@ -33,8 +33,10 @@ struct Boundary {
 Boundary piece_boundary(const SumLines& lines, const std::vector<ConvexPiece>& pieces, std::size_t i);
 
 /// The boundary of the union of the regions bounded by `parts` (one planar map of their edges).
-/// Reports the size of the map built.
-Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size);
+/// Reports the size of the map built. With `polygons` (the last merge), the union's canonical
+/// polygons are read from that map instead, and the returned boundary is empty.
+Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size,
+                          std::vector<RatPolygonWithHoles>* polygons = nullptr);
 
 /// The region bounded by a boundary as canonical polygons with holes (via the planar map's faces).
 std::vector<RatPolygonWithHoles> boundary_polygons(const Boundary& boundary, const SumLines& lines);

@@ -16,7 +16,7 @@
 
 #include "msum/arrangement.hpp"
 #include "msum/sum.hpp"
-#include "sum/union_rings.hpp"
+#include "sum/exact_box.hpp"
 
 namespace msum {
 

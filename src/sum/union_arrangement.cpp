@@ -7,7 +7,7 @@
 // intersections among all pieces, inner ones included.
 #include "msum/arrangement.hpp"
 #include "msum/sum.hpp"
-#include "sum/union_rings.hpp"
+#include "sum/exact_box.hpp"
 
 namespace msum {
 

@@ -55,14 +55,22 @@ inline constexpr int kSmallBits = 36;
 __extension__ typedef __int128 Int128;
 /// The exact value of a 128-bit integer as a GMP integer.
 mpz_class to_mpz(Int128 v);
+class ExactCoords;  // src/kernel/exact_coords.hpp: the kernel's view of a point's exact value
+class ExactPoint;
 }  // namespace detail
 
 /// An exact rational point, with double approximations for the filters.
 ///
-/// Three representations behind one value type, chosen at construction: small integers
-/// (|c| < 2^kSmallBits, held inline, no allocation), homogeneous __int128 triples X/W, Y/W (the
-/// crossings of two segments with small integer ends; reduced to lowest terms only when the exact
-/// value is asked for), and GMP rationals. Copies share the exact part (immutable once built).
+/// Two representations behind one value type, chosen at construction: small integers
+/// (|c| < 2^kSmallBits, held inline, no allocation) and GMP rationals in lowest terms. The
+/// crossings of two segments with small integer ends are computed in __int128 (homogeneous
+/// triples) and reduced to rationals at once.
+///
+/// Immutable: nothing changes after construction (no lazy caches), so points may be read from
+/// several threads at once. The rationals are shared by copies, read-only, so a copy costs one
+/// reference-count increment. x() and y() return the exact value by value (a fresh mpq for small
+/// points); the kernel's exact fallbacks read the representation in place
+/// (src/kernel/exact_coords.hpp) without allocating.
 /// Invariant: |fx - x| <= 2^-51 |x| and likewise for y, unless !filterable() (a coordinate whose
 /// magnitude is below the normal double range); fx, fy are exact for small points.
 class RatPoint {
@@ -76,14 +84,14 @@ class RatPoint {
   /// The point (x / w, y / w), w != 0; |x|, |y|, |w| < 2^126.
   static RatPoint homogeneous(detail::Int128 x, detail::Int128 y, detail::Int128 w);
 
-  /// Exact coordinates (computed on first use for small and homogeneous points; not thread-safe).
-  const mpq_class& x() const;
-  const mpq_class& y() const;
+  /// Exact coordinates in lowest terms.
+  mpq_class x() const;
+  mpq_class y() const;
   double fx() const { return fx_; }
   double fy() const { return fy_; }
   bool is_integer() const;
   /// Integer coordinates with |c| < 2^detail::kSmallBits: then ix(), iy() hold them.
-  bool is_small() const { return small_; }
+  bool is_small() const { return !rep_; }
   /// False when a coordinate is non-zero but below 2^-1022 in magnitude: the filters then defer
   /// to the exact evaluation (the relative error bound of the doubles does not hold there).
   bool filterable() const { return filterable_; }
@@ -97,14 +105,14 @@ class RatPoint {
   friend bool operator==(const RatPoint& a, const RatPoint& b);
 
  private:
-  struct Exact;
-  const Exact& exact() const;
+  friend class detail::ExactCoords;
+  friend class detail::ExactPoint;
+  struct Rational;  // the coordinates of a point that is not small
 
   double fx_ = 0, fy_ = 0;
-  std::int64_t ix_ = 0, iy_ = 0;
-  bool small_ = true;
+  std::int64_t ix_ = 0, iy_ = 0;  ///< the coordinates of a small point
   bool filterable_ = true;
-  mutable std::shared_ptr<Exact> exact_;
+  std::shared_ptr<const Rational> rep_;  ///< null for small points
 };
 
 RatPoint operator+(const RatPoint& a, const RatPoint& b);
@@ -203,15 +211,51 @@ mpq_class cross(const RatPoint& a, const RatPoint& b, const RatPoint& c);
 
 // ---- Instrumentation -----------------------------------------------------------------------
 
-/// Counts of predicate evaluations since the last reset (not thread-safe; msum is single-threaded).
-struct PredicateCounters {
-  std::uint64_t filtered = 0;  ///< predicates decided by the floating-point filter
-  std::uint64_t exact = 0;     ///< predicates that needed the exact fallback
-  std::uint64_t constructions = 0;  ///< exact intersection points built
+/// Counts of predicate evaluations and constructions: an explicit context owned by the caller.
+///
+/// No global state: a KernelCounters belongs to whoever wants counts, and a CounterScope installs
+/// it as the active context of the current thread (a thread_local pointer; null: not counting)
+/// for the scope's lifetime. Predicates count into the active context of the thread that runs
+/// them, so two threads never share counters and each counts exactly its own work. Scopes nest:
+/// when an inner scope ends, what it counted is also added to the context that was active before
+/// it (unless that is the same object), so an outer caller still sees the work done inside, e.g.
+/// minkowski_sum counts into its SumStats and, through the caller's scope, into the caller's
+/// counters. Outside any scope nothing is counted; a counter costs one thread_local load and a
+/// branch per predicate.
+///
+///     KernelCounters counters;
+///     {
+///       CounterScope scope(&counters);
+///       ... orientation(a, b, c) ...
+///     }
+///     use(counters.exact);
+struct KernelCounters {
+  std::uint64_t filtered = 0;       ///< predicates decided by the floating-point filter or __int128
+  std::uint64_t exact = 0;          ///< predicates that needed the exact fallback
+  std::uint64_t constructions = 0;  ///< intersection points built
+  KernelCounters& operator+=(const KernelCounters& o);
+  friend KernelCounters operator-(KernelCounters a, const KernelCounters& b);
+  friend bool operator==(const KernelCounters&, const KernelCounters&) = default;
 };
-namespace detail {
-inline PredicateCounters g_predicate_counters;
-}  // namespace detail
-inline PredicateCounters& predicate_counters() { return detail::g_predicate_counters; }
+
+/// Makes `counters` the current thread's active context until the end of the scope (null: count
+/// nothing inside it), then restores the previous one and adds to it what this scope counted.
+/// Scopes must end in reverse order of construction on the thread that made them (as automatic
+/// variables do).
+class CounterScope {
+ public:
+  explicit CounterScope(KernelCounters* counters);
+  ~CounterScope();
+  CounterScope(const CounterScope&) = delete;
+  CounterScope& operator=(const CounterScope&) = delete;
+
+ private:
+  KernelCounters* counters_;
+  KernelCounters* previous_;
+  KernelCounters start_;  ///< *counters_ when the scope began
+};
+
+/// The current thread's active context (null when not counting).
+KernelCounters* active_counters();
 
 }  // namespace msum

@@ -44,12 +44,12 @@ struct CoordRef {
   const ParsedInput* input = nullptr;
   int polygon = -1, ring = -1, vertex = -1;
   int axis = 0;  // 0 = x, 1 = y
-  const mpq_class* value = nullptr;
+  mpq_class value;
 };
 
 Error coord_error(ErrorCode code, const CoordRef& c, const std::string& what) {
   return detail::read_error(c.input->file,
-                            std::string(c.axis == 0 ? "x" : "y") + " coordinate " + c.value->get_str() + " " + what,
+                            std::string(c.axis == 0 ? "x" : "y") + " coordinate " + c.value.get_str() + " " + what,
                             c.polygon, c.ring, c.vertex, code);
 }
 
@@ -62,7 +62,7 @@ void for_each_coordinate(const std::vector<const ParsedInput*>& inputs, Visit&& 
         for (std::size_t v = 0; v < ring.size(); ++v) {
           for (int axis = 0; axis < 2; ++axis) {
             visit(CoordRef{in, static_cast<int>(p), static_cast<int>(r), static_cast<int>(v), axis,
-                           axis == 0 ? &ring[v].x() : &ring[v].y()});
+                           axis == 0 ? ring[v].x() : ring[v].y()});
           }
         }
       }
@@ -84,11 +84,11 @@ void measure_snap(const std::vector<const ParsedInput*>& inputs, int k, GridMapp
       for (const RatRing& ring : polygon) {
         for (const RatPoint& p : ring) {
           bool moved = false;
-          for (const mpq_class* c : {&p.x(), &p.y()}) {
-            mpq_class scaled = *c * scale;
+          for (const mpq_class& c : {p.x(), p.y()}) {
+            mpq_class scaled = c * scale;
             if (scaled.get_den() == 1) continue;
             moved = true;
-            mpq_class d = abs(mpq_class(round_nearest(scaled), scale) - *c);
+            mpq_class d = abs(mpq_class(round_nearest(scaled), scale) - c);
             if (d > m.max_moved) m.max_moved = d;
           }
           m.moved_vertices += moved;
@@ -108,8 +108,8 @@ Result<GridMapping> choose_grid(const std::vector<const ParsedInput*>& inputs, c
   std::optional<CoordRef> largest, neediest, hopeless;
   int need = 0;
   for_each_coordinate(inputs, [&](const CoordRef& c) {
-    if (!largest || abs(*c.value) > abs(*largest->value)) largest = c;
-    int k = exact_exponent(*c.value);
+    if (!largest || abs(c.value) > abs(largest->value)) largest = c;
+    int k = exact_exponent(c.value);
     if (k < 0) {
       if (!hopeless) hopeless = c;
     } else if (k > need) {
@@ -123,9 +123,9 @@ Result<GridMapping> choose_grid(const std::vector<const ParsedInput*>& inputs, c
     return m;
   }
   // Rounding is monotone, so the largest |coordinate| decides the range at every scale.
-  auto fits = [&](int k) { return in_range(round_nearest(*largest->value * power_of_ten(k))); };
+  auto fits = [&](int k) { return in_range(round_nearest(largest->value * power_of_ten(k))); };
   auto out_of_range = [&](int k, const std::string& why) {
-    mpq_class scaled = *largest->value * power_of_ten(k);
+    mpq_class scaled = largest->value * power_of_ten(k);
     return coord_error(ErrorCode::OutOfRange, *largest,
                        "is " + (scaled.get_den() == 1 ? scaled.get_str() : mpq_class(round_nearest(scaled)).get_str()) +
                            " at scale 10^" + std::to_string(k) + ", outside the exact range " + range_text() + why);
@@ -197,8 +197,8 @@ Result<PolygonSet> to_polygon_set(const ParsedInput& input, const GridMapping& m
         Coord xy[2];
         for (int axis = 0; axis < 2; ++axis) {
           CoordRef c{&input, static_cast<int>(p), static_cast<int>(r), static_cast<int>(v), axis,
-                     axis == 0 ? &ring[v].x() : &ring[v].y()};
-          mpq_class scaled = *c.value * scale;
+                     axis == 0 ? ring[v].x() : ring[v].y()};
+          mpq_class scaled = c.value * scale;
           mpz_class value;
           if (scaled.get_den() == 1) {
             value = scaled.get_num();

@@ -3,7 +3,8 @@
 #include <utility>
 
 #include "msum/error.hpp"
-#include "msum/kernel.hpp"
+#include "kernel/counting.hpp"
+#include "kernel/exact_coords.hpp"
 
 namespace msum {
 
@@ -40,14 +41,15 @@ Sign collinear_overlap(const RatPoint& a, const RatPoint& b, const RatPoint& c, 
 }  // namespace
 
 RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
-  ++predicate_counters().constructions;
+  detail::count_construction();
   if (a.is_small() && b.is_small() && c.is_small() && d.is_small()) return small_line_intersection(a, b, c, d);
-  mpq_class abx = b.x() - a.x(), aby = b.y() - a.y();
-  mpq_class cdx = d.x() - c.x(), cdy = d.y() - c.y();
+  const detail::ExactPoint ea(a), eb(b), ec(c), ed(d);
+  mpq_class abx = eb.x() - ea.x(), aby = eb.y() - ea.y();
+  mpq_class cdx = ed.x() - ec.x(), cdy = ed.y() - ec.y();
   mpq_class den = abx * cdy - aby * cdx;
   MSUM_CHECK(sgn(den) != 0);
-  mpq_class t = ((c.x() - a.x()) * cdy - (c.y() - a.y()) * cdx) / den;
-  return RatPoint(a.x() + t * abx, a.y() + t * aby, RatPoint::Canonical{});
+  mpq_class t = ((ec.x() - ea.x()) * cdy - (ec.y() - ea.y()) * cdx) / den;
+  return RatPoint(ea.x() + t * abx, ea.y() + t * aby, RatPoint::Canonical{});
 }
 
 bool segments_intersect(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {

@@ -7,7 +7,8 @@
 #include <cmath>
 #include <optional>
 
-#include "msum/kernel.hpp"
+#include "kernel/counting.hpp"
+#include "kernel/exact_coords.hpp"
 
 namespace msum {
 
@@ -28,30 +29,75 @@ constexpr double kCompareBound = 0x1p-50;
 // to underflow: the filter then defers to the exact evaluation.
 constexpr double kMinFilterMagnitude = 0x1p-960;
 
+// p - q on one axis as num / den (den > 0): num = pn qd - qn pd, den = pd qd. `t` is scratch.
+void exact_diff(const detail::ExactCoords& p, const detail::ExactCoords& q, int axis, mpz_class& num, mpz_class& den,
+                mpz_class& t) {
+  mpz_mul(num.get_mpz_t(), p.num(axis), q.den(axis));
+  mpz_mul(t.get_mpz_t(), q.num(axis), p.den(axis));
+  mpz_sub(num.get_mpz_t(), num.get_mpz_t(), t.get_mpz_t());
+  mpz_mul(den.get_mpz_t(), p.den(axis), q.den(axis));
+}
+
+// Scratch integers of the exact fallbacks, one set per thread, reused across calls.
+struct Scratch {
+  mpz_class n1x, d1x, n1y, d1y, n2x, d2x, n2y, d2y, t, l, r;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 // Exact sign of (a1 - a0) x (b1 - b0) by cross-multiplication on the numerators and (positive)
-// denominators: no gcd, scratch integers reused across calls.
+// denominators: no gcd, no allocation once the scratch integers have grown.
 Sign exact_cross(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {
-  ++predicate_counters().exact;
-  thread_local mpz_class n1x, d1x, n1y, d1y, n2x, d2x, n2y, d2y, t, l, r;
-  auto diff = [](const mpq_class& p, const mpq_class& q, mpz_class& num, mpz_class& den) {
-    // p - q = (pn qd - qn pd) / (pd qd)
-    mpz_mul(num.get_mpz_t(), p.get_num_mpz_t(), q.get_den_mpz_t());
-    mpz_mul(t.get_mpz_t(), q.get_num_mpz_t(), p.get_den_mpz_t());
-    mpz_sub(num.get_mpz_t(), num.get_mpz_t(), t.get_mpz_t());
-    mpz_mul(den.get_mpz_t(), p.get_den_mpz_t(), q.get_den_mpz_t());
-  };
-  diff(a1.x(), a0.x(), n1x, d1x);
-  diff(a1.y(), a0.y(), n1y, d1y);
-  diff(b1.x(), b0.x(), n2x, d2x);
-  diff(b1.y(), b0.y(), n2y, d2y);
+  detail::count_exact();
+  Scratch& s = scratch();
+  const detail::ExactCoords e0(a0), e1(a1), f0(b0), f1(b1);
+  exact_diff(e1, e0, 0, s.n1x, s.d1x, s.t);
+  exact_diff(e1, e0, 1, s.n1y, s.d1y, s.t);
+  exact_diff(f1, f0, 0, s.n2x, s.d2x, s.t);
+  exact_diff(f1, f0, 1, s.n2y, s.d2y, s.t);
   // sign(n1x n2y / (d1x d2y) - n1y n2x / (d1y d2x))
-  mpz_mul(l.get_mpz_t(), n1x.get_mpz_t(), n2y.get_mpz_t());
-  mpz_mul(t.get_mpz_t(), d1y.get_mpz_t(), d2x.get_mpz_t());
-  mpz_mul(l.get_mpz_t(), l.get_mpz_t(), t.get_mpz_t());
-  mpz_mul(r.get_mpz_t(), n1y.get_mpz_t(), n2x.get_mpz_t());
-  mpz_mul(t.get_mpz_t(), d1x.get_mpz_t(), d2y.get_mpz_t());
-  mpz_mul(r.get_mpz_t(), r.get_mpz_t(), t.get_mpz_t());
-  return sign_of(mpz_cmp(l.get_mpz_t(), r.get_mpz_t()));
+  mpz_mul(s.l.get_mpz_t(), s.n1x.get_mpz_t(), s.n2y.get_mpz_t());
+  mpz_mul(s.t.get_mpz_t(), s.d1y.get_mpz_t(), s.d2x.get_mpz_t());
+  mpz_mul(s.l.get_mpz_t(), s.l.get_mpz_t(), s.t.get_mpz_t());
+  mpz_mul(s.r.get_mpz_t(), s.n1y.get_mpz_t(), s.n2x.get_mpz_t());
+  mpz_mul(s.t.get_mpz_t(), s.d1x.get_mpz_t(), s.d2y.get_mpz_t());
+  mpz_mul(s.r.get_mpz_t(), s.r.get_mpz_t(), s.t.get_mpz_t());
+  return sign_of(mpz_cmp(s.l.get_mpz_t(), s.r.get_mpz_t()));
+}
+
+// Exact sign of (b - a) . (c - a), likewise: sign(n1x n2x d1y d2y + n1y n2y d1x d2x).
+Sign exact_dot(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
+  detail::count_exact();
+  Scratch& s = scratch();
+  const detail::ExactCoords ea(a), eb(b), ec(c);
+  exact_diff(eb, ea, 0, s.n1x, s.d1x, s.t);
+  exact_diff(eb, ea, 1, s.n1y, s.d1y, s.t);
+  exact_diff(ec, ea, 0, s.n2x, s.d2x, s.t);
+  exact_diff(ec, ea, 1, s.n2y, s.d2y, s.t);
+  mpz_mul(s.l.get_mpz_t(), s.n1x.get_mpz_t(), s.n2x.get_mpz_t());
+  mpz_mul(s.t.get_mpz_t(), s.d1y.get_mpz_t(), s.d2y.get_mpz_t());
+  mpz_mul(s.l.get_mpz_t(), s.l.get_mpz_t(), s.t.get_mpz_t());
+  mpz_mul(s.r.get_mpz_t(), s.n1y.get_mpz_t(), s.n2y.get_mpz_t());
+  mpz_mul(s.t.get_mpz_t(), s.d1x.get_mpz_t(), s.d2x.get_mpz_t());
+  mpz_mul(s.r.get_mpz_t(), s.r.get_mpz_t(), s.t.get_mpz_t());
+  mpz_add(s.l.get_mpz_t(), s.l.get_mpz_t(), s.r.get_mpz_t());
+  return sign_of(mpz_sgn(s.l.get_mpz_t()));
+}
+
+// Exact sign of a - b on one axis. Two canonical rationals: equality is a plain comparison of
+// numerators and denominators, cheaper than the cross-multiplication of mpq_cmp (equal values
+// are what the filter cannot decide). Otherwise cross-multiplication of the fractions.
+Sign exact_compare(const RatPoint& a, const RatPoint& b, int axis) {
+  const detail::ExactCoords ea(a), eb(b);
+  const mpq_class* qa = ea.rational(axis);
+  const mpq_class* qb = eb.rational(axis);
+  if (qa && qb) return mpq_equal(qa->get_mpq_t(), qb->get_mpq_t()) ? Sign::Zero : sign_of(cmp(*qa, *qb));
+  Scratch& s = scratch();
+  mpz_mul(s.l.get_mpz_t(), ea.num(axis), eb.den(axis));
+  mpz_mul(s.r.get_mpz_t(), eb.num(axis), ea.den(axis));
+  return sign_of(mpz_cmp(s.l.get_mpz_t(), s.r.get_mpz_t()));
 }
 
 // |coords| < 2^36: differences < 2^37, products < 2^74, difference < 2^75.
@@ -66,7 +112,7 @@ std::optional<Sign> filter_degree2(double v, double m, bool filterable) {
   if (!filterable || !(m >= kMinFilterMagnitude)) return std::nullopt;
   const double bound = kOrientBound * m;
   if (v > bound || v < -bound) {
-    ++predicate_counters().filtered;
+    detail::count_filtered();
     return v > 0 ? Sign::Positive : Sign::Negative;
   }
   return std::nullopt;
@@ -77,14 +123,14 @@ Sign filtered_compare(double fa, double fb, Exact exact) {
   double diff = fa - fb;
   double bound = kCompareBound * (std::fabs(fa) + std::fabs(fb));
   if (diff > bound) {
-    ++predicate_counters().filtered;
+    detail::count_filtered();
     return Sign::Positive;
   }
   if (diff < -bound) {
-    ++predicate_counters().filtered;
+    detail::count_filtered();
     return Sign::Negative;
   }
-  ++predicate_counters().exact;
+  detail::count_exact();
   return exact();
 }
 
@@ -98,7 +144,7 @@ Sign orientation(const Point& a, const Point& b, const Point& c) {
 
 Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   if (a.is_small() && b.is_small() && c.is_small()) {
-    ++predicate_counters().filtered;
+    detail::count_filtered();
     return small_cross(a, b, a, c);
   }
   const double det = (b.fx() - a.fx()) * (c.fy() - a.fy()) - (b.fy() - a.fy()) * (c.fx() - a.fx());
@@ -107,7 +153,7 @@ Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   const bool filterable = a.filterable() && b.filterable() && c.filterable();
   if (std::optional<Sign> s = filter_degree2(det, m, filterable)) return *s;
   if (filterable && (a == b || a == c || b == c)) {  // repeated points: zero without GMP
-    ++predicate_counters().filtered;
+    detail::count_filtered();
     return Sign::Zero;
   }
   return exact_cross(a, b, a, c);
@@ -115,18 +161,12 @@ Sign orientation(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
 
 namespace detail {
 
-// Canonical rationals: equality is a plain comparison of numerators and denominators, cheaper
-// than the cross-multiplication of mpq_cmp (equal values are what the filter cannot decide).
-Sign exact_compare(const mpq_class& x, const mpq_class& y) {
-  return mpq_equal(x.get_mpq_t(), y.get_mpq_t()) ? Sign::Zero : sign_of(cmp(x, y));
-}
-
 Sign compare_x_filtered(const RatPoint& a, const RatPoint& b) {
-  return filtered_compare(a.fx(), b.fx(), [&] { return exact_compare(a.x(), b.x()); });
+  return filtered_compare(a.fx(), b.fx(), [&] { return exact_compare(a, b, 0); });
 }
 
 Sign compare_y_filtered(const RatPoint& a, const RatPoint& b) {
-  return filtered_compare(a.fy(), b.fy(), [&] { return exact_compare(a.y(), b.y()); });
+  return filtered_compare(a.fy(), b.fy(), [&] { return exact_compare(a, b, 1); });
 }
 
 }  // namespace detail
@@ -142,9 +182,7 @@ Sign dot_sign(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
   const double m = (std::fabs(a.fx()) + std::fabs(b.fx())) * (std::fabs(a.fx()) + std::fabs(c.fx())) +
                    (std::fabs(a.fy()) + std::fabs(b.fy())) * (std::fabs(a.fy()) + std::fabs(c.fy()));
   if (std::optional<Sign> s = filter_degree2(dot, m, a.filterable() && b.filterable() && c.filterable())) return *s;
-  ++predicate_counters().exact;
-  mpq_class e = (b.x() - a.x()) * (c.x() - a.x()) + (b.y() - a.y()) * (c.y() - a.y());
-  return sign_of(e);
+  return exact_dot(a, b, c);
 }
 
 namespace {
@@ -164,7 +202,7 @@ Sign compare_angle(const RatPoint& o, const RatPoint& a, const RatPoint& b) {
 
 Sign cross_sign(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1) {
   if (a0.is_small() && a1.is_small() && b0.is_small() && b1.is_small()) {
-    ++predicate_counters().filtered;
+    detail::count_filtered();
     return small_cross(a0, a1, b0, b1);
   }
   // Same analysis as orientation.
@@ -195,7 +233,8 @@ bool in_segment_interior(const RatPoint& p, const RatPoint& a, const RatPoint& b
 }
 
 mpq_class cross(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  const detail::ExactPoint ea(a), eb(b), ec(c);
+  return (eb.x() - ea.x()) * (ec.y() - ea.y()) - (eb.y() - ea.y()) * (ec.x() - ea.x());
 }
 
 }  // namespace msum

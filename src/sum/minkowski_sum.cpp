@@ -35,7 +35,8 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   }
   SumResult result;
   SumStats& stats = result.stats;
-  const PredicateCounters before = predicate_counters();
+  KernelCounters counters;
+  const CounterScope counting(&counters);  // this call's predicates, on this thread
 
   auto t0 = std::chrono::steady_clock::now();
   const std::optional<PolygonSet> p_fill = detail::fill_covered_holes(p, q, &stats.holes_filled);
@@ -121,10 +122,9 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     for (const RatRing& h : poly.holes) stats.output_vertices += h.size();
     stats.holes += poly.holes.size();
   }
-  const PredicateCounters& after = predicate_counters();
-  stats.predicates_filtered = after.filtered - before.filtered;
-  stats.predicates_exact = after.exact - before.exact;
-  stats.constructions = after.constructions - before.constructions;
+  stats.predicates_filtered = counters.filtered;
+  stats.predicates_exact = counters.exact;
+  stats.constructions = counters.constructions;
   if (options.keep_details) {
     result.pieces_p = pp;
     result.pieces_q = pq;

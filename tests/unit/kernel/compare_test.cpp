@@ -71,12 +71,14 @@ TEST(Compare, BigIntegersBeyondDoublePrecision) {
   // > 2^53: both doubles equal, only the exact path sees the difference.
   RatPoint a = Q(pow2(60), pow2(60)), b = Q(pow2(60) + 1, pow2(60) - 1);
   ASSERT_EQ(a.fx(), b.fx());
-  auto before = predicate_counters().exact;
+  KernelCounters counts;
+  const CounterScope counting(&counts);
+  auto before = counts.exact;
   EXPECT_EQ(compare_x(a, b), Sign::Negative);
   EXPECT_EQ(compare_y(a, b), Sign::Positive);
   EXPECT_EQ(compare_xy(a, b), Sign::Negative);
   EXPECT_EQ(compare_xy(b, a), Sign::Positive);
-  EXPECT_GE(predicate_counters().exact - before, 4u);
+  EXPECT_GE(counts.exact - before, 4u);
   EXPECT_EQ(compare_xy(a, Q(pow2(60), pow2(60))), Sign::Zero);
 }
 

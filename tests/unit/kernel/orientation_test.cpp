@@ -228,9 +228,11 @@ TEST(Orientation, BigIntegersBeyondDoublePrecisionCollinear) {
   RatPoint e(mpq_class(X + 3), mpq_class(Y + 2));
   ASSERT_FALSE(a.is_small());
   ASSERT_EQ(a.fx(), b.fx()) << "the test needs the doubles to coincide";
-  auto before = predicate_counters().exact;
+  KernelCounters counts;
+  const CounterScope counting(&counts);
+  auto before = counts.exact;
   expect_permutation_signs(a, b, c, 0);
-  EXPECT_GE(predicate_counters().exact - before, 6u) << "collinear big triples need the exact path";
+  EXPECT_GE(counts.exact - before, 6u) << "collinear big triples need the exact path";
   expect_permutation_signs(a, b, d, 1);
   expect_permutation_signs(a, b, e, -1);
 }
@@ -250,17 +252,21 @@ TEST(Orientation, BigIntegersJustAboveSmallBoundary) {
 
 TEST(Orientation, ClearCutRationalCaseIsFiltered) {
   RatPoint a(mpq_class(1, 3), mpq_class(0)), b(mpq_class(10, 3), mpq_class(1, 7)), c(mpq_class(1, 5), mpq_class(9, 2));
-  auto before = predicate_counters();
+  KernelCounters counts;
+  const CounterScope counting(&counts);
+  auto before = counts;
   EXPECT_EQ(orientation(a, b, c), Sign::Positive);
-  EXPECT_EQ(predicate_counters().exact, before.exact);
-  EXPECT_EQ(predicate_counters().filtered, before.filtered + 1);
+  EXPECT_EQ(counts.exact, before.exact);
+  EXPECT_EQ(counts.filtered, before.filtered + 1);
 }
 
 TEST(Orientation, SmallIntegerPathIsCountedAsFiltered) {
-  auto before = predicate_counters();
+  KernelCounters counts;
+  const CounterScope counting(&counts);
+  auto before = counts;
   EXPECT_EQ(orientation(RatPoint(Point{0, 0}), RatPoint(Point{1, 0}), RatPoint(Point{2, 0})), Sign::Zero);
-  EXPECT_EQ(predicate_counters().exact, before.exact);
-  EXPECT_EQ(predicate_counters().filtered, before.filtered + 1);
+  EXPECT_EQ(counts.exact, before.exact);
+  EXPECT_EQ(counts.filtered, before.filtered + 1);
 }
 
 // Intersection point of the lines through (a, b) and (c, d), computed independently in mpq.
@@ -342,13 +348,15 @@ TEST(Orientation, RationalExactlyCollinearTriplesNeedExactPath) {
     ++cases;
     // Repeated points may be answered without the exact path; distinct non-small ones may not.
     const bool needs_exact = !(a.is_small() && b.is_small() && c.is_small()) && !(c == a) && !(c == b);
-    auto before = predicate_counters().exact;
+    KernelCounters counts;
+    const CounterScope counting(&counts);
+    auto before = counts.exact;
     ASSERT_EQ(orientation(a, b, c), Sign::Zero) << "case " << i << ": " << a.to_string() << " | " << b.to_string()
                                                 << " | t=" << t.get_str();
     ASSERT_EQ(orientation(b, c, a), Sign::Zero) << "case " << i;
     ASSERT_EQ(orientation(c, b, a), Sign::Zero) << "case " << i;
     if (needs_exact) {
-      EXPECT_EQ(predicate_counters().exact - before, 3u) << "case " << i;
+      EXPECT_EQ(counts.exact - before, 3u) << "case " << i;
     }
     if (naive_double_orient(a, b, c) != 0 || naive_double_orient(b, c, a) != 0) ++naive_wrong;
 

@@ -536,13 +536,15 @@ TEST(SegmentLineIntersection, ParallelLinesThrowInternalError) {
 }
 
 TEST(SegmentLineIntersection, CountsConstructions) {
-  auto before = predicate_counters().constructions;
+  KernelCounters counts;
+  const CounterScope counting(&counts);
+  auto before = counts.constructions;
   intersect_segments(P(0, 0), P(4, 4), P(0, 4), P(4, 0));
-  EXPECT_EQ(predicate_counters().constructions, before + 1);
+  EXPECT_EQ(counts.constructions, before + 1);
   // Degenerate meets return an input point and construct nothing.
   intersect_segments(P(0, 0), P(4, 0), P(2, 0), P(2, 3));
   intersect_segments(P(0, 0), P(4, 2), P(2, 1), P(6, 3));
-  EXPECT_EQ(predicate_counters().constructions, before + 1);
+  EXPECT_EQ(counts.constructions, before + 1);
 }
 
 }  // namespace

@@ -1,26 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
-// Names of sum and union methods, and the options that select them.
+// The options that choose the sum, union and decomposition methods (names: the library's tables).
 #include "method_options.hpp"
 
 #include <charconv>
+#include <optional>
 #include <utility>
 
 namespace msum::cli {
 
 namespace {
-
-const std::pair<const char*, SumMethod> kSumMethods[] = {
-    {"auto", SumMethod::Auto},
-    {"decomposition", SumMethod::Decomposition},
-    {"reduced-convolution", SumMethod::ReducedConvolution},
-    {"full-convolution", SumMethod::FullConvolution},
-};
-
-const std::pair<const char*, UnionMethod> kUnionMethods[] = {
-    {"arrangement", UnionMethod::Arrangement},
-    {"incremental", UnionMethod::Incremental},
-    {"divide-conquer", UnionMethod::DivideConquer},
-};
 
 Error usage_error(std::string message) {
   Error e;
@@ -29,11 +17,16 @@ Error usage_error(std::string message) {
   return e;
 }
 
-template <class Table>
-std::vector<std::string> names_of(const Table& table) {
+// Every name of an enum from the library's table: its enumerators are 0, 1, ... and to_string
+// answers "?" past the last.
+template <class E>
+std::vector<std::string> names_of() {
   std::vector<std::string> names;
-  for (const auto& entry : table) names.emplace_back(entry.first);
-  return names;
+  for (int i = 0;; ++i) {
+    const std::string_view name = msum::to_string(static_cast<E>(i));
+    if (name == "?") return names;
+    names.emplace_back(name);
+  }
 }
 
 bool parse_coord(std::string_view text, Coord& value) {
@@ -49,18 +42,6 @@ Result<DecompositionMethod> decomposition_or_default(const std::string& name, co
 
 }  // namespace
 
-std::string to_string(SumMethod method) {
-  for (const auto& [name, value] : kSumMethods)
-    if (value == method) return name;
-  return "?";
-}
-
-std::string to_string(UnionMethod method) {
-  for (const auto& [name, value] : kUnionMethods)
-    if (value == method) return name;
-  return "?";
-}
-
 std::string decomposition_names() {
   std::string names;
   for (DecompositionMethod m : all_decomposition_methods()) {
@@ -72,7 +53,7 @@ std::string decomposition_names() {
 
 void add_method_options(CLI::App& command, MethodOptions& o) {
   command.add_option("--method", o.method, "How to compute the sum (auto currently means decomposition)")
-      ->check(CLI::IsMember(names_of(kSumMethods)))
+      ->check(CLI::IsMember(names_of<SumMethod>()))
       ->capture_default_str();
   auto* both = command.add_option("--decomposition", o.decomposition,
                                   "Convex decomposition of both inputs: " + decomposition_names() + " (default " +
@@ -84,7 +65,7 @@ void add_method_options(CLI::App& command, MethodOptions& o) {
   command.add_option("--direction", o.direction, "Chord direction DX,DY for the slab decomposition (default 0,1)")
       ->type_name("DX,DY");
   command.add_option("--union", o.union_method, "How to take the union of the convex sums")
-      ->check(CLI::IsMember(names_of(kUnionMethods)))
+      ->check(CLI::IsMember(names_of<UnionMethod>()))
       ->capture_default_str();
 }
 
@@ -102,10 +83,8 @@ Result<Point> parse_direction(const std::string& text) {
 
 Result<SumOptions> to_sum_options(const MethodOptions& o) {
   SumOptions s;
-  for (const auto& [name, value] : kSumMethods)
-    if (o.method == name) s.method = value;
-  for (const auto& [name, value] : kUnionMethods)
-    if (o.union_method == name) s.union_method = value;
+  if (std::optional<SumMethod> m = parse_sum_method(o.method)) s.method = *m;
+  if (std::optional<UnionMethod> u = parse_union_method(o.union_method)) s.union_method = *u;
   auto dp = decomposition_or_default(o.decomposition_p, o.decomposition);
   if (!dp) return dp.error();
   auto dq = decomposition_or_default(o.decomposition_q, o.decomposition);

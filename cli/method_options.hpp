@@ -29,7 +29,4 @@ Result<Point> parse_direction(const std::string& text);
 /// Help text listing every decomposition the library offers.
 std::string decomposition_names();
 
-std::string to_string(SumMethod method);
-std::string to_string(UnionMethod method);
-
 }  // namespace msum::cli

@@ -26,10 +26,10 @@ std::string describe_input(const PolygonSet& set) {
 }
 
 std::string describe_method(const SumOptions& o) {
-  std::string text = to_string(o.method);
+  std::string text(to_string(o.method));
   if (o.method != SumMethod::Auto && o.method != SumMethod::Decomposition) return text;
   text += " (P: " + std::string(msum::to_string(o.decomposition_p.method)) +
-          ", Q: " + std::string(msum::to_string(o.decomposition_q.method)) + "; union: " + to_string(o.union_method) + ")";
+          ", Q: " + std::string(msum::to_string(o.decomposition_q.method)) + "; union: " + std::string(to_string(o.union_method)) + ")";
   return text;
 }
 

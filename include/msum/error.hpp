@@ -2,9 +2,11 @@
 // Typed errors for invalid input and internal failures, and the Result<T> that carries them.
 #pragma once
 
+#include <optional>
 #include <source_location>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
@@ -28,7 +30,9 @@ enum class ErrorCode {
   Unsupported,        ///< a valid input that the chosen method does not accept (e.g. holes for greedy-convex)
 };
 
-const char* to_string(ErrorCode code);
+/// The code's name as in messages and JSON: "syntax", "empty-ring", ..., "unsupported".
+std::string_view to_string(ErrorCode code);
+std::optional<ErrorCode> parse_error_code(std::string_view name);
 
 /// An input defect with the place it was found. Indices are 0-based; -1 means "not applicable".
 struct Error {

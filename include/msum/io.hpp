@@ -70,6 +70,7 @@ TightSet unscale(TightSet tight, int scale_exponent);
 
 enum class Format { Dat, Wkt, GeoJson, Json, Svg };
 Result<Format> parse_format(std::string_view name);  ///< "dat", "wkt", "geojson", "json", "svg"
+std::string_view to_string(Format format);
 
 /// Count of polygons, then each as outer ring (n, then n "x y" lines, exact p/q), hole count,
 /// and each hole the same way.

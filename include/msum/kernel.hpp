@@ -13,7 +13,9 @@
 #include <compare>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace msum {
@@ -29,6 +31,10 @@ inline constexpr Coord kMaxAbsCoord = (Coord{1} << kCoordBits) - 1;
 inline constexpr bool in_exact_range(Coord c) { return c >= -kMaxAbsCoord && c <= kMaxAbsCoord; }
 
 enum class Sign : std::int8_t { Negative = -1, Zero = 0, Positive = 1 };
+
+/// "negative", "zero", "positive".
+std::string_view to_string(Sign s);
+std::optional<Sign> parse_sign(std::string_view name);
 
 inline Sign operator-(Sign s) { return static_cast<Sign>(-static_cast<int>(s)); }
 template <class T>
@@ -187,6 +193,10 @@ enum class SegmentMeet {
   Point,    ///< exactly one common point (a crossing, a T-junction or a shared endpoint)
   Overlap,  ///< collinear with a common part of positive length
 };
+
+/// "disjoint", "point", "overlap".
+std::string_view to_string(SegmentMeet meet);
+std::optional<SegmentMeet> parse_segment_meet(std::string_view name);
 
 struct SegmentIntersection {
   SegmentMeet kind = SegmentMeet::Disjoint;

@@ -2,6 +2,8 @@
 // Polygon model: validated grid polygons (with holes, and sets of them) and exact rational rings.
 #pragma once
 
+#include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -79,6 +81,9 @@ class PolygonSet {
 
 /// Where a point lies relative to a closed region.
 enum class Location { Outside, Boundary, Inside };
+/// "outside", "boundary", "inside".
+std::string_view to_string(Location location);
+std::optional<Location> parse_location(std::string_view name);
 
 /// Exact point location in a polygon with holes (O(n)).
 Location locate(const PolygonWithHoles& polygon, const RatPoint& p);

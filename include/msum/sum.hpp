@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -17,6 +19,9 @@ namespace msum {
 ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b);
 
 enum class SumMethod { Auto, Decomposition, ReducedConvolution, FullConvolution };
+/// "auto", "decomposition", "reduced-convolution", "full-convolution" (the CLI's --method).
+std::string_view to_string(SumMethod method);
+std::optional<SumMethod> parse_sum_method(std::string_view name);
 
 /// The tight set T = int(P + Q) \ C, C = int(P) + Q (docs/DESIGN.md): placements of Q where it
 /// touches P without overlapping, inside the sum (a perfect fit in a pocket, a passage exactly as
@@ -24,6 +29,9 @@ enum class SumMethod { Auto, Decomposition, ReducedConvolution, FullConvolution 
 /// ends in lexicographic order; points are the isolated ones. Both lists sorted.
 using TightSet = PointsAndSegments;
 enum class UnionMethod { Arrangement, Incremental, DivideConquer };
+/// "arrangement", "incremental", "divide-conquer" (the CLI's --union).
+std::string_view to_string(UnionMethod method);
+std::optional<UnionMethod> parse_union_method(std::string_view name);
 
 struct SumOptions {
   SumMethod method = SumMethod::Auto;

@@ -1,26 +1,29 @@
 // SPDX-License-Identifier: Apache-2.0
 // Names of error codes, the "file: polygon P, ring R, vertex V: message" form, InternalError (kernel: MSUM_CHECK throws it).
+#include "kernel/name_table.hpp"
 #include "msum/error.hpp"
 
 namespace msum {
 
-const char* to_string(ErrorCode code) {
-  switch (code) {
-    case ErrorCode::Syntax: return "syntax";
-    case ErrorCode::EmptyRing: return "empty-ring";
-    case ErrorCode::TooFewVertices: return "too-few-vertices";
-    case ErrorCode::RepeatedVertex: return "repeated-vertex";
-    case ErrorCode::ZeroLengthEdge: return "zero-length-edge";
-    case ErrorCode::ZeroArea: return "zero-area";
-    case ErrorCode::SelfIntersection: return "self-intersection";
-    case ErrorCode::HoleOutside: return "hole-outside";
-    case ErrorCode::HoleCrossing: return "hole-crossing";
-    case ErrorCode::OutOfRange: return "out-of-range";
-    case ErrorCode::Inexact: return "inexact";
-    case ErrorCode::Unsupported: return "unsupported";
-  }
-  return "unknown";
-}
+namespace {
+constexpr detail::NameTable<ErrorCode, 12> kCodes{{{
+    {ErrorCode::Syntax, "syntax"},
+    {ErrorCode::EmptyRing, "empty-ring"},
+    {ErrorCode::TooFewVertices, "too-few-vertices"},
+    {ErrorCode::RepeatedVertex, "repeated-vertex"},
+    {ErrorCode::ZeroLengthEdge, "zero-length-edge"},
+    {ErrorCode::ZeroArea, "zero-area"},
+    {ErrorCode::SelfIntersection, "self-intersection"},
+    {ErrorCode::HoleOutside, "hole-outside"},
+    {ErrorCode::HoleCrossing, "hole-crossing"},
+    {ErrorCode::OutOfRange, "out-of-range"},
+    {ErrorCode::Inexact, "inexact"},
+    {ErrorCode::Unsupported, "unsupported"},
+}}};
+}  // namespace
+
+std::string_view to_string(ErrorCode code) { return kCodes.name(code); }
+std::optional<ErrorCode> parse_error_code(std::string_view name) { return kCodes.parse(name); }
 
 std::string Error::describe() const {
   std::string place;

@@ -365,7 +365,7 @@ TEST(PolygonError, DescribeOmitsUnsetParts) {
   EXPECT_EQ(e.describe(), "a.dat: polygon 0, ring 1, vertex 4: edge 3-4 crosses edge 7-8");
   e.file.clear();
   EXPECT_EQ(e.describe(), "polygon 0, ring 1, vertex 4: edge 3-4 crosses edge 7-8");
-  EXPECT_STREQ(to_string(ErrorCode::HoleCrossing), "hole-crossing");
+  EXPECT_EQ(to_string(ErrorCode::HoleCrossing), "hole-crossing");
 }
 
 TEST(PolygonError, InternalErrorSaysWhere) {

@@ -62,7 +62,6 @@ __extension__ typedef __int128 Int128;
 /// The exact value of a 128-bit integer as a GMP integer.
 mpz_class to_mpz(Int128 v);
 class ExactCoords;  // src/kernel/exact_coords.hpp: the kernel's view of a point's exact value
-class ExactPoint;
 }  // namespace detail
 
 /// An exact rational point, with double approximations for the filters.
@@ -112,7 +111,6 @@ class RatPoint {
 
  private:
   friend class detail::ExactCoords;
-  friend class detail::ExactPoint;
   struct Rational;  // the coordinates of a point that is not small
 
   double fx_ = 0, fy_ = 0;

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The kernel's read-only views of a RatPoint's exact value, for the exact fallbacks.
+// The kernel's read-only view of a RatPoint's exact value, for the exact fallbacks.
 #pragma once
-
-#include <optional>
 
 #include "msum/kernel.hpp"
 
@@ -18,7 +16,7 @@ static_assert(GMP_LIMB_BITS == 64 && GMP_NAIL_BITS == 0, "ExactCoords stores an 
 
 /// A point's coordinates as fractions num / den in lowest terms, den > 0: the GMP integers of a
 /// rational point, or read-only GMP views (mpz_roinit_n) of the integers of a small point, over
-/// den 1. No allocation. Views may point into this object: it is neither copied nor moved, and
+/// den 1. No allocation: a small point needs no mpq of its own to take part in exact arithmetic. Views may point into this object: it is neither copied nor moved, and
 /// lives on the stack of one predicate call.
 class ExactCoords {
  public:
@@ -30,31 +28,18 @@ class ExactCoords {
   mpz_srcptr den(int axis) const { return den_[axis]; }
   /// The canonical rational of the axis when the point holds one, else null.
   const mpq_class* rational(int axis) const { return rational_[axis]; }
+  /// The coordinate as a canonical GMP rational for mpq arithmetic: the point's own, or a
+  /// read-only view of a small coordinate over 1 (shallow copies of the mpz views).
+  mpq_srcptr q(int axis) const { return rational_[axis] ? rational_[axis]->get_mpq_t() : &small_q_[axis]; }
 
  private:
   mpz_srcptr view(int slot, std::int64_t v);
 
   mp_limb_t limbs_[3];
   __mpz_struct views_[3];
+  __mpq_struct small_q_[2];
   mpz_srcptr num_[2], den_[2];
   const mpq_class* rational_[2] = {nullptr, nullptr};
-};
-
-/// A point's coordinates as canonical mpq values, for arithmetic in rationals: borrowed from a
-/// rational point, built in this object for a small one.
-class ExactPoint {
- public:
-  explicit ExactPoint(const RatPoint& p);
-  ExactPoint(const ExactPoint&) = delete;
-  ExactPoint& operator=(const ExactPoint&) = delete;
-
-  const mpq_class& x() const { return *x_; }
-  const mpq_class& y() const { return *y_; }
-
- private:
-  std::optional<mpq_class> own_x_, own_y_;
-  const mpq_class* x_;
-  const mpq_class* y_;
 };
 
 }  // namespace detail

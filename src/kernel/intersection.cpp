@@ -43,13 +43,25 @@ Sign collinear_overlap(const RatPoint& a, const RatPoint& b, const RatPoint& c, 
 RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
   detail::count_construction();
   if (a.is_small() && b.is_small() && c.is_small() && d.is_small()) return small_line_intersection(a, b, c, d);
-  const detail::ExactPoint ea(a), eb(b), ec(c), ed(d);
-  mpq_class abx = eb.x() - ea.x(), aby = eb.y() - ea.y();
-  mpq_class cdx = ed.x() - ec.x(), cdy = ed.y() - ec.y();
-  mpq_class den = abx * cdy - aby * cdx;
-  MSUM_CHECK(sgn(den) != 0);
-  mpq_class t = ((ec.x() - ea.x()) * cdy - (ec.y() - ea.y()) * cdx) / den;
-  return RatPoint(ea.x() + t * abx, ea.y() + t * aby, RatPoint::Canonical{});
+  // In GMP rationals, the small inputs read in place; intermediate values in per-thread scratch.
+  const detail::ExactCoords ea(a), eb(b), ec(c), ed(d);
+  struct Scratch {
+    mpq_class abx, aby, cdx, cdy, acx, acy, den, t;
+  };
+  thread_local Scratch s;
+  mpq_sub(s.abx.get_mpq_t(), eb.q(0), ea.q(0));
+  mpq_sub(s.aby.get_mpq_t(), eb.q(1), ea.q(1));
+  mpq_sub(s.cdx.get_mpq_t(), ed.q(0), ec.q(0));
+  mpq_sub(s.cdy.get_mpq_t(), ed.q(1), ec.q(1));
+  mpq_sub(s.acx.get_mpq_t(), ec.q(0), ea.q(0));
+  mpq_sub(s.acy.get_mpq_t(), ec.q(1), ea.q(1));
+  s.den = s.abx * s.cdy - s.aby * s.cdx;
+  MSUM_CHECK(sgn(s.den) != 0);
+  s.t = (s.acx * s.cdy - s.acy * s.cdx) / s.den;  // p = a + t (b - a)
+  mpq_class x = s.t * s.abx, y = s.t * s.aby;
+  mpq_add(x.get_mpq_t(), x.get_mpq_t(), ea.q(0));
+  mpq_add(y.get_mpq_t(), y.get_mpq_t(), ea.q(1));
+  return RatPoint(std::move(x), std::move(y), RatPoint::Canonical{});
 }
 
 bool segments_intersect(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {

@@ -233,8 +233,13 @@ bool in_segment_interior(const RatPoint& p, const RatPoint& a, const RatPoint& b
 }
 
 mpq_class cross(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
-  const detail::ExactPoint ea(a), eb(b), ec(c);
-  return (eb.x() - ea.x()) * (ec.y() - ea.y()) - (eb.y() - ea.y()) * (ec.x() - ea.x());
+  const detail::ExactCoords ea(a), eb(b), ec(c);
+  mpq_class abx, aby, acx, acy;
+  mpq_sub(abx.get_mpq_t(), eb.q(0), ea.q(0));
+  mpq_sub(aby.get_mpq_t(), eb.q(1), ea.q(1));
+  mpq_sub(acx.get_mpq_t(), ec.q(0), ea.q(0));
+  mpq_sub(acy.get_mpq_t(), ec.q(1), ea.q(1));
+  return abx * acy - aby * acx;
 }
 
 }  // namespace msum

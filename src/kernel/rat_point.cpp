@@ -73,6 +73,10 @@ ExactCoords::ExactCoords(const RatPoint& p) {
     num_[0] = view(0, p.ix_);
     num_[1] = view(1, p.iy_);
     den_[0] = den_[1] = view(2, 1);
+    for (int axis = 0; axis < 2; ++axis) {  // read-only rationals: shallow copies of the views
+      *mpq_numref(&small_q_[axis]) = views_[axis];
+      *mpq_denref(&small_q_[axis]) = views_[2];
+    }
     return;
   }
   rational_[0] = &p.rep_->x;
@@ -89,17 +93,6 @@ mpz_srcptr ExactCoords::view(int slot, std::int64_t v) {
   return mpz_roinit_n(&views_[slot], &limbs_[slot], v < 0 ? -n : n);
 }
 
-ExactPoint::ExactPoint(const RatPoint& p) {
-  if (p.rep_) {
-    x_ = &p.rep_->x;
-    y_ = &p.rep_->y;
-    return;
-  }
-  own_x_.emplace(p.ix_);
-  own_y_.emplace(p.iy_);
-  x_ = &*own_x_;
-  y_ = &*own_y_;
-}
 }  // namespace detail
 
 RatPoint::RatPoint(const Point& p)

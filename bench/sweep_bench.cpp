@@ -133,7 +133,8 @@ Pairs box_scan(const Input& in) {
 
 void run(benchmark::State& state, std::shared_ptr<const Input> in, bool use_sweep) {
   std::size_t pairs = 0;
-  predicate_counters() = {};
+  KernelCounters c;
+  const CounterScope counting(&c);
   std::uint64_t runs = 0;
   for (auto _ : state) {
     Pairs p = use_sweep ? detail::intersecting_pairs(in->points, in->segments) : box_scan(*in);
@@ -141,7 +142,6 @@ void run(benchmark::State& state, std::shared_ptr<const Input> in, bool use_swee
     benchmark::DoNotOptimize(p.data());
     ++runs;
   }
-  const PredicateCounters c = predicate_counters();
   const auto per_run = [runs](std::uint64_t v) { return static_cast<double>(v) / static_cast<double>(runs); };
   state.counters["pairs"] = static_cast<double>(pairs);
   state.counters["filtered"] = per_run(c.filtered);

@@ -3,7 +3,8 @@
 #include <utility>
 
 #include "msum/error.hpp"
-#include "msum/kernel.hpp"
+#include "kernel/counting.hpp"
+#include "kernel/exact_coords.hpp"
 
 namespace msum {
 
@@ -40,14 +41,27 @@ Sign collinear_overlap(const RatPoint& a, const RatPoint& b, const RatPoint& c, 
 }  // namespace
 
 RatPoint line_intersection(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
-  ++predicate_counters().constructions;
+  detail::count_construction();
   if (a.is_small() && b.is_small() && c.is_small() && d.is_small()) return small_line_intersection(a, b, c, d);
-  mpq_class abx = b.x() - a.x(), aby = b.y() - a.y();
-  mpq_class cdx = d.x() - c.x(), cdy = d.y() - c.y();
-  mpq_class den = abx * cdy - aby * cdx;
-  MSUM_CHECK(sgn(den) != 0);
-  mpq_class t = ((c.x() - a.x()) * cdy - (c.y() - a.y()) * cdx) / den;
-  return RatPoint(a.x() + t * abx, a.y() + t * aby, RatPoint::Canonical{});
+  // In GMP rationals, the small inputs read in place; intermediate values in per-thread scratch.
+  const detail::ExactCoords ea(a), eb(b), ec(c), ed(d);
+  struct Scratch {
+    mpq_class abx, aby, cdx, cdy, acx, acy, den, t;
+  };
+  thread_local Scratch s;
+  mpq_sub(s.abx.get_mpq_t(), eb.q(0), ea.q(0));
+  mpq_sub(s.aby.get_mpq_t(), eb.q(1), ea.q(1));
+  mpq_sub(s.cdx.get_mpq_t(), ed.q(0), ec.q(0));
+  mpq_sub(s.cdy.get_mpq_t(), ed.q(1), ec.q(1));
+  mpq_sub(s.acx.get_mpq_t(), ec.q(0), ea.q(0));
+  mpq_sub(s.acy.get_mpq_t(), ec.q(1), ea.q(1));
+  s.den = s.abx * s.cdy - s.aby * s.cdx;
+  MSUM_CHECK(sgn(s.den) != 0);
+  s.t = (s.acx * s.cdy - s.acy * s.cdx) / s.den;  // p = a + t (b - a)
+  mpq_class x = s.t * s.abx, y = s.t * s.aby;
+  mpq_add(x.get_mpq_t(), x.get_mpq_t(), ea.q(0));
+  mpq_add(y.get_mpq_t(), y.get_mpq_t(), ea.q(1));
+  return RatPoint(std::move(x), std::move(y), RatPoint::Canonical{});
 }
 
 bool segments_intersect(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Predicates for ray shooting: where two lines cross a horizontal line, compared exactly.
+#include "kernel/counting.hpp"
 #include "msum/error.hpp"
 #include "msum/kernel.hpp"
 
@@ -17,7 +18,7 @@ mpq_class x_at(const RatPoint& a, const RatPoint& b, const mpq_class& y) {
 }  // namespace
 
 Sign compare_x_at_y(const RatPoint& a0, const RatPoint& a1, const RatPoint& b0, const RatPoint& b1, const RatPoint& p) {
-  ++predicate_counters().exact;
+  detail::count_exact();
   return sign_of(x_at(a0, a1, p.y()) - x_at(b0, b1, p.y()));
 }
 

@@ -39,9 +39,9 @@ void for_each_point(const RatPolygonSet& set, Visit&& visit) {
 std::optional<Point> centre_offset(const RatPolygonSet& set, const mpz_class& scale) {
   std::optional<mpz_class> lo[2], hi[2];
   for_each_point(set, [&](const RatPoint& v) {
-    const mpq_class* c[2] = {&v.x(), &v.y()};
+    const mpq_class c[2] = {v.x(), v.y()};
     for (int a = 0; a < 2; ++a) {
-      mpz_class g = c[a]->get_num() * (scale / c[a]->get_den());
+      mpz_class g = c[a].get_num() * (scale / c[a].get_den());
       if (!lo[a] || g < *lo[a]) lo[a] = g;
       if (!hi[a] || g > *hi[a]) hi[a] = g;
     }
@@ -140,7 +140,8 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
   SumResult result;
   SumStats& stats = result.stats;
   stats.path = SumPath::Rational;
-  const PredicateCounters before = predicate_counters();
+  KernelCounters counters;
+  const CounterScope counting(&counters);  // this call's predicates, on this thread
 
   auto t0 = std::chrono::steady_clock::now();
   std::vector<ConvexPiece> pp = slab_pieces(p), pq = slab_pieces(q);
@@ -180,10 +181,9 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
     for (const RatRing& h : poly.holes) stats.output_vertices += h.size();
     stats.holes += poly.holes.size();
   }
-  const PredicateCounters& after = predicate_counters();
-  stats.predicates_filtered = after.filtered - before.filtered;
-  stats.predicates_exact = after.exact - before.exact;
-  stats.constructions = after.constructions - before.constructions;
+  stats.predicates_filtered = counters.filtered;
+  stats.predicates_exact = counters.exact;
+  stats.constructions = counters.constructions;
   if (options.keep_details) {
     result.pieces_p = std::move(pp);
     result.pieces_q = std::move(pq);

@@ -7,8 +7,8 @@ bash scripts/deps.sh --with-cgal
 cmake -S . -B build/test -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSUM_CGAL_ORACLE=ON -DMSUM_BUILD_BENCH=ON >/dev/null
 cmake --build build/test -j"$(nproc)"
 ctest --test-dir build/test --output-on-failure -j"$(nproc)" --timeout 1800
-# Thread safety: the concurrency tests under ThreadSanitizer. Only msum_tests is built (no CLI,
-# bench or oracle); any reported race fails the run.
+# Thread safety: the concurrency tests under ThreadSanitizer. Only the library and
+# msum_concurrency_tests are built (no CLI, bench or oracle); any reported race fails the run.
 cmake -S . -B build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread -DMSUM_BUILD_CLI=OFF >/dev/null
-cmake --build build/tsan -j"$(nproc)" --target msum_tests
-TSAN_OPTIONS=halt_on_error=1 build/tsan/tests/msum_tests --gtest_filter='Concurrency*'
+cmake --build build/tsan -j"$(nproc)" --target msum_concurrency_tests
+TSAN_OPTIONS=halt_on_error=1 build/tsan/tests/msum_concurrency_tests

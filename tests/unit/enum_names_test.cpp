@@ -52,8 +52,9 @@ TEST(EnumNames, UnionMethod) {
 }
 
 TEST(EnumNames, ErrorCode) {
-  expect_round_trip(enumerators<ErrorCode>(), parse_error_code, 12);
+  expect_round_trip(enumerators<ErrorCode>(), parse_error_code, 13);
   EXPECT_EQ(to_string(ErrorCode::Unsupported), "unsupported");
+  EXPECT_EQ(to_string(ErrorCode::Io), "io");
 }
 
 TEST(EnumNames, Location) { expect_round_trip(enumerators<Location>(), parse_location, 3); }

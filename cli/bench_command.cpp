@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "msum/boolean.hpp"
 #include "commands.hpp"
@@ -51,35 +52,24 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   j["decomposition_p"] = msum::to_string(o.decomposition_p.method);
   j["decomposition_q"] = msum::to_string(o.decomposition_q.method);
   j["union"] = to_string(o.union_method);
-  j["path"] = msum::to_string(s.path);  // rational: its own slab decomposition, the options above ignored
   j["repeat"] = ms.size();
   j["ms_median"] = median(ms);
   j["ms_min"] = *std::min_element(ms.begin(), ms.end());
   j["ms_max"] = *std::max_element(ms.begin(), ms.end());
   j["ms_read"] = in.ms_read;
-  j["ms_decompose"] = s.ms_decompose;
-  j["ms_convex_sums"] = s.ms_convex_sums;
-  j["ms_union"] = s.ms_union;
-  j["ms_tight"] = s.ms_tight;
   scale_fields(j, in);
   j["input_vertices_p"] = input_vertex_count(in.mapping, 0);
   j["input_vertices_q"] = input_vertex_count(in.mapping, 1);
-  j["pieces_p"] = s.pieces_p;
-  j["pieces_q"] = s.pieces_q;
-  j["convex_sums"] = s.convex_sums;
-  j["input_segments"] = s.input_segments;
-  j["arrangement_vertices"] = s.arrangement_vertices;
-  j["arrangement_edges"] = s.arrangement_edges;
-  j["arrangement_faces"] = s.arrangement_faces;
-  j["union_merges"] = s.union_merges;
-  j["holes_filled"] = s.holes_filled;
   j["output_polygons"] = sum.size();
-  j["output_vertices"] = s.output_vertices;
-  j["holes"] = s.holes;
   j["area"] = to_exact_string(area(sum));
-  j["predicates_filtered"] = s.predicates_filtered;
-  j["predicates_exact"] = s.predicates_exact;
-  j["constructions"] = s.constructions;
+  // Every SumStats field, by the one list of them (sum.hpp, visit_stats).
+  visit_stats(s, [&](const char* key, const auto& value) {
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+      j[key] = value;
+    } else {
+      j[key] = std::string(value);
+    }
+  });
   return j;
 }
 

@@ -73,6 +73,32 @@ struct SumStats {
   std::uint64_t constructions = 0;
 };
 
+/// Every SumStats field with its name, in output order: the one list that `--format json`, `msum
+/// bench` and any other writer of statistics use, so a field added here appears in all of them.
+/// `f(name, value)` is called with std::size_t, std::uint64_t, double or std::string_view values.
+template <class F>
+void visit_stats(const SumStats& s, F&& f) {
+  f("path", to_string(s.path));
+  f("pieces_p", s.pieces_p);
+  f("pieces_q", s.pieces_q);
+  f("convex_sums", s.convex_sums);
+  f("input_segments", s.input_segments);
+  f("arrangement_vertices", s.arrangement_vertices);
+  f("arrangement_edges", s.arrangement_edges);
+  f("arrangement_faces", s.arrangement_faces);
+  f("union_merges", s.union_merges);
+  f("holes_filled", s.holes_filled);
+  f("output_vertices", s.output_vertices);
+  f("holes", s.holes);
+  f("ms_decompose", s.ms_decompose);
+  f("ms_convex_sums", s.ms_convex_sums);
+  f("ms_union", s.ms_union);
+  f("ms_tight", s.ms_tight);
+  f("predicates_filtered", s.predicates_filtered);
+  f("predicates_exact", s.predicates_exact);
+  f("constructions", s.constructions);
+}
+
 struct SumResult {
   std::vector<RatPolygonWithHoles> polygons;  ///< canonical (polygon.hpp, canonicalize)
   SumStats stats;

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Exact JSON writers: polygons (and decomposition pieces) with coordinates as "p/q" strings.
+#include <type_traits>
+
 #include "msum/io.hpp"
 
 namespace msum {
@@ -41,24 +43,22 @@ void field(std::string& out, const char* key, double value) {
 
 void append_stats(std::string& out, const SumStats& s) {
   out += ",\n  \"stats\": {";
-  field(out, "pieces_p", s.pieces_p, true);
-  field(out, "pieces_q", s.pieces_q);
-  field(out, "convex_sums", s.convex_sums);
-  field(out, "input_segments", s.input_segments);
-  field(out, "arrangement_vertices", s.arrangement_vertices);
-  field(out, "arrangement_edges", s.arrangement_edges);
-  field(out, "arrangement_faces", s.arrangement_faces);
-  field(out, "union_merges", s.union_merges);
-  field(out, "holes_filled", s.holes_filled);
-  field(out, "output_vertices", s.output_vertices);
-  field(out, "holes", s.holes);
-  field(out, "ms_decompose", s.ms_decompose);
-  field(out, "ms_convex_sums", s.ms_convex_sums);
-  field(out, "ms_union", s.ms_union);
-  field(out, "ms_tight", s.ms_tight);
-  field(out, "predicates_filtered", s.predicates_filtered);
-  field(out, "predicates_exact", s.predicates_exact);
-  field(out, "constructions", s.constructions);
+  bool first = true;
+  visit_stats(s, [&](const char* key, const auto& value) {
+    using V = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<V, double>) {
+      out += first ? "\n    \"" : ",\n    \"";
+      out += key;
+      out += "\": " + to_double_string(value);
+    } else if constexpr (std::is_arithmetic_v<V>) {
+      field(out, key, static_cast<std::uint64_t>(value), first);
+    } else {
+      out += first ? "\n    \"" : ",\n    \"";
+      out += key;
+      out += "\": \"" + std::string(value) + "\"";
+    }
+    first = false;
+  });
   out += "\n  }";
 }
 

@@ -47,6 +47,7 @@ TEST(WriteJson, EmptySetWithStatsListsEveryField) {
             "  \"polygons\": [],\n"
             "  \"area\": \"0\",\n"
             "  \"stats\": {\n"
+            "    \"path\": \"grid\",\n"
             "    \"pieces_p\": 2,\n"
             "    \"pieces_q\": 1,\n"
             "    \"convex_sums\": 2,\n"

@@ -139,6 +139,13 @@ Result<SumResult> sum_inputs(const InputMapping& mapping, const SumOptions& opti
 /// op(input 0, input 1) in input units (boolean_operation needs no grid; on the grid path the
 /// inputs must share one offset: InputMappingOptions::common_offset).
 BooleanResult boolean_inputs(const InputMapping& mapping, BooleanOp op);
+/// Its two steps, for timing the operation alone (msum bench --op): the operands as exact sets
+/// (on the common grid, or in input units on the rational path), and a result back in input units.
+struct BooleanOperands {
+  RatPolygonSet a, b;
+};
+BooleanOperands boolean_operands(const InputMapping& mapping);
+BooleanResult boolean_in_input_units(BooleanResult result, const InputMapping& mapping);
 
 // ---- Writing --------------------------------------------------------------------------------
 // Writers take canonical polygons already in output units.

@@ -46,19 +46,23 @@ bool apply(BooleanOp op, bool a, bool b) {
 }
 
 // Rings as pool points and indexed segments: consecutive edges share a pool index, so the map
-// recognises them as adjacent without testing them.
+// recognises them as adjacent without testing them, and each ring is a group of its own (the
+// edges of a simple ring meet only where consecutive ones share a vertex), so no two edges of
+// one ring are ever tested against each other.
 struct RingInput {
   std::vector<RatPoint> pool;
   std::vector<detail::IndexedSegment> segments;
+  std::uint32_t rings = 0;  // rings added so far: each ring's group
 
   void add_ring(const RatRing& ring, bool outer, std::uint32_t label) {
     if (ring.size() < 3) return;
     const int w = is_counter_clockwise(ring) == outer ? 1 : -1;
     const auto first = static_cast<std::uint32_t>(pool.size());
     const auto n = static_cast<std::uint32_t>(ring.size());
+    ++rings;
     for (std::uint32_t i = 0; i < n; ++i) {
       pool.push_back(ring[i]);
-      segments.push_back({first + i, first + (i + 1) % n, w, label});
+      segments.push_back({first + i, first + (i + 1) % n, w, label, detail::kSameLine, detail::kSameLine, rings});
     }
   }
 

@@ -592,17 +592,26 @@ Result<SumResult> sum_inputs(const InputMapping& m, const SumOptions& options) {
   return r;
 }
 
-BooleanResult boolean_inputs(const InputMapping& m, BooleanOp op) {
-  if (m.path == SumPath::Rational) return boolean_operation(m.exact[0], m.exact[1], op);
+BooleanOperands boolean_operands(const InputMapping& m) {
+  if (m.path == SumPath::Rational) return {m.exact[0], m.exact[1]};
   MSUM_CHECK(m.offsets.size() >= 2 && m.offsets[0] == m.offsets[1]);
-  RatPolygonSet a, b;
-  for (const PolygonWithHoles& p : m.sets[0].polygons()) a.push_back(to_rat(p));
-  for (const PolygonWithHoles& p : m.sets[1].polygons()) b.push_back(to_rat(p));
-  BooleanResult r = boolean_operation(a, b, op);
+  BooleanOperands out;
+  for (const PolygonWithHoles& p : m.sets[0].polygons()) out.a.push_back(to_rat(p));
+  for (const PolygonWithHoles& p : m.sets[1].polygons()) out.b.push_back(to_rat(p));
+  return out;
+}
+
+BooleanResult boolean_in_input_units(BooleanResult r, const InputMapping& m) {
+  if (m.path == SumPath::Rational) return r;
   const UnitMap units = input_units(m, 0);
   r.polygons = units(std::move(r.polygons));
   r.degenerate = units(std::move(r.degenerate));
   return r;
+}
+
+BooleanResult boolean_inputs(const InputMapping& m, BooleanOp op) {
+  const BooleanOperands operands = boolean_operands(m);
+  return boolean_in_input_units(boolean_operation(operands.a, operands.b, op), m);
 }
 
 }  // namespace msum

@@ -146,6 +146,10 @@ class PlanarMap {
   /// Outgoing halfedges of vertex v, sorted by angle in [0, 2 pi) from the direction (1, 0).
   std::vector<std::uint32_t> outgoing(std::uint32_t v) const;
 
+  /// The origins of the cycle of `next` through halfedge `start`, in order (a face's outer
+  /// boundary or one of its holes), as they are in the map (straight vertices kept).
+  RatRing cycle_points(std::uint32_t start) const;
+
   /// Exact point location: the vertex equal to p, else the edge whose interior contains p, else
   /// the face whose interior contains p. O(log V + E) per query (a scan of the edges).
   MapLocation locate(const RatPoint& p) const;

@@ -37,6 +37,16 @@ bool counter_clockwise(const RatRing& ring) {
 
 }  // namespace
 
+RatRing PlanarMap::cycle_points(std::uint32_t start) const {
+  RatRing ring;
+  std::uint32_t h = start;
+  do {
+    ring.push_back(vertices_[halfedges_[h].origin]);
+    h = halfedges_[h].next;
+  } while (h != start);
+  return ring;
+}
+
 std::vector<RatPolygonWithHoles> PlanarMap::region_polygons(const std::vector<char>& in) const {
   MSUM_CHECK(in.size() == faces_.size());
   std::vector<std::uint32_t> parent(faces_.size());

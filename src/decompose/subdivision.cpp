@@ -15,20 +15,6 @@
 
 namespace msum::decompose_detail {
 
-namespace {
-
-RatRing cycle_ring(const PlanarMap& map, std::uint32_t start) {
-  RatRing ring;
-  std::uint32_t h = start;
-  do {
-    ring.push_back(map.vertices()[map.halfedges()[h].origin]);
-    h = map.halfedges()[h].next;
-  } while (h != start);
-  return without_straight_vertices(ring);
-}
-
-}  // namespace
-
 std::vector<RatRing> trace_faces(const std::vector<Segment>& boundary, const std::vector<Segment>& chords) {
   std::vector<WeightedSegment> segments;
   segments.reserve(boundary.size() + 2 * chords.size());
@@ -43,9 +29,9 @@ std::vector<RatRing> trace_faces(const std::vector<Segment>& boundary, const std
   for (std::uint32_t f = 1; f < map.faces().size(); ++f) {
     if (map.winding(f, 0) <= 0) continue;
     const PlanarMap::Face& face = map.faces()[f];
-    result.push_back(cycle_ring(map, face.outer));
+    result.push_back(without_straight_vertices(map.cycle_points(face.outer)));
     for (std::uint32_t k = 0; k < face.hole_count; ++k) {
-      result.push_back(cycle_ring(map, map.hole_halfedges()[face.first_hole + k]));
+      result.push_back(without_straight_vertices(map.cycle_points(map.hole_halfedges()[face.first_hole + k])));
     }
   }
   return result;

@@ -4,25 +4,12 @@
 #include <optional>
 
 #include "msum/sum.hpp"
+#include "sum/pipeline.hpp"
 #include "sum/hole_filter.hpp"
 
 namespace msum {
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Every P_i + Q_j, with j varying fastest (neighbours in the list overlap; the unions rely on it).
-std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq) {
-  std::vector<ConvexPiece> sums;
-  sums.reserve(pp.size() * pq.size());
-  for (const ConvexPiece& a : pp) {
-    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));
-  }
-  return sums;
-}
 
 }  // namespace
 
@@ -68,30 +55,15 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     dq = mixed_q ? decompose_mixed_against(q_filled, p_filled, dp.value()) : decompose(q_filled, options.decomposition_q);
     if (!dq) return naming(dq.error(), "Q");
   }
-  stats.ms_decompose = ms_since(t0);
+  stats.ms_decompose = detail::ms_since(t0);
   const std::vector<ConvexPiece>& pp = dp.value().pieces;
   const std::vector<ConvexPiece>& pq = dq.value().pieces;
   stats.pieces_p = pp.size();
   stats.pieces_q = pq.size();
 
-  t0 = std::chrono::steady_clock::now();
-  const std::vector<ConvexPiece> sums = all_convex_sums(pp, pq);
-  stats.convex_sums = sums.size();
-  stats.ms_convex_sums = ms_since(t0);
+  const std::vector<ConvexPiece> sums = detail::all_convex_sums(pp, pq, &stats);
 
-  t0 = std::chrono::steady_clock::now();
-  switch (options.union_method) {
-    case UnionMethod::Arrangement:
-      result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);
-      break;
-    case UnionMethod::DivideConquer:
-      result.polygons = union_divide_conquer(sums, &stats);
-      break;
-    case UnionMethod::Incremental:
-      result.polygons = union_incremental(sums, &stats);
-      break;
-  }
-  stats.ms_union = ms_since(t0);
+  detail::unite_sums(sums, options, result);
 
   if (options.tight_set) {
     // The hole filter keeps the set but can lose tight placements (Q fitting a hole exactly), so
@@ -112,19 +84,12 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
       if (!fp) return naming(fp.error(), "P");
       Result<Decomposition> fq = decompose_unfilled(q, options.decomposition_q);
       if (!fq) return naming(fq.error(), "Q");
-      result.tight = tight_set_of_convex(all_convex_sums(fp.value().pieces, fq.value().pieces));
+      result.tight = tight_set_of_convex(detail::all_convex_sums(fp.value().pieces, fq.value().pieces));
     }
-    stats.ms_tight = ms_since(t0);
+    stats.ms_tight = detail::ms_since(t0);
   }
 
-  for (const RatPolygonWithHoles& poly : result.polygons) {
-    stats.output_vertices += poly.outer.size();
-    for (const RatRing& h : poly.holes) stats.output_vertices += h.size();
-    stats.holes += poly.holes.size();
-  }
-  stats.predicates_filtered = counters.filtered;
-  stats.predicates_exact = counters.exact;
-  stats.constructions = counters.constructions;
+  detail::finish_stats(result, counters);
   if (options.keep_details) {
     result.pieces_p = pp;
     result.pieces_q = pq;

@@ -11,14 +11,11 @@
 
 #include "decompose/rational_slab.hpp"
 #include "msum/sum.hpp"
+#include "sum/pipeline.hpp"
 
 namespace msum {
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 struct GridFit {
   mpz_class scale;
@@ -145,45 +142,20 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
 
   auto t0 = std::chrono::steady_clock::now();
   std::vector<ConvexPiece> pp = slab_pieces(p), pq = slab_pieces(q);
-  stats.ms_decompose = ms_since(t0);
+  stats.ms_decompose = detail::ms_since(t0);
   stats.pieces_p = pp.size();
   stats.pieces_q = pq.size();
 
-  t0 = std::chrono::steady_clock::now();
-  std::vector<ConvexPiece> sums;
-  sums.reserve(pp.size() * pq.size());
-  for (const ConvexPiece& a : pp)
-    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));  // j fastest, as the grid path
-  stats.convex_sums = sums.size();
-  stats.ms_convex_sums = ms_since(t0);
+  const std::vector<ConvexPiece> sums = detail::all_convex_sums(pp, pq, &stats);  // j fastest, as the grid path
 
-  t0 = std::chrono::steady_clock::now();
-  switch (options.union_method) {
-    case UnionMethod::Arrangement:
-      result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);
-      break;
-    case UnionMethod::DivideConquer:
-      result.polygons = union_divide_conquer(sums, &stats);
-      break;
-    case UnionMethod::Incremental:
-      result.polygons = union_incremental(sums, &stats);
-      break;
-  }
-  stats.ms_union = ms_since(t0);
+  detail::unite_sums(sums, options, result);
   if (options.tight_set) {
     result.has_tight_set = true;
     t0 = std::chrono::steady_clock::now();
     result.tight = tight_set_of_convex(sums);  // no hole was filled: the sums are the whole story
-    stats.ms_tight = ms_since(t0);
+    stats.ms_tight = detail::ms_since(t0);
   }
-  for (const RatPolygonWithHoles& poly : result.polygons) {
-    stats.output_vertices += poly.outer.size();
-    for (const RatRing& h : poly.holes) stats.output_vertices += h.size();
-    stats.holes += poly.holes.size();
-  }
-  stats.predicates_filtered = counters.filtered;
-  stats.predicates_exact = counters.exact;
-  stats.constructions = counters.constructions;
+  detail::finish_stats(result, counters);
   if (options.keep_details) {
     result.pieces_p = std::move(pp);
     result.pieces_q = std::move(pq);

@@ -6,20 +6,6 @@
 
 namespace msum::test {
 
-namespace {
-
-RatRing cycle_ring(const PlanarMap& map, std::uint32_t start) {
-  RatRing r;
-  std::uint32_t h = start;
-  do {
-    r.push_back(map.vertices()[map.halfedges()[h].origin]);
-    h = map.halfedges()[h].next;
-  } while (h != start);
-  return r;
-}
-
-}  // namespace
-
 std::string map_invariant_violation(const PlanarMap& map) {
   std::ostringstream why;
   const auto& he = map.halfedges();
@@ -37,12 +23,12 @@ std::string map_invariant_violation(const PlanarMap& map) {
     if (map.winding(0, l) != 0) return "non-zero winding in the unbounded face";
   for (std::uint32_t fi = 1; fi < map.faces().size(); ++fi) {
     const PlanarMap::Face& face = map.faces()[fi];
-    const RatRing outer = cycle_ring(map, face.outer);
+    const RatRing outer = map.cycle_points(face.outer);
     if (sgn(twice_signed_area(outer)) <= 0) return (why << "face " << fi << ": outer cycle not counter-clockwise", why.str());
     const RatPoint p = map.interior_point(fi);
     if (locate(outer, p) != Location::Inside) return (why << "face " << fi << ": interior point " << p.to_string() << " not inside its outer cycle", why.str());
     for (std::uint32_t k = 0; k < face.hole_count; ++k) {
-      const RatRing hole = cycle_ring(map, map.hole_halfedges()[face.first_hole + k]);
+      const RatRing hole = map.cycle_points(map.hole_halfedges()[face.first_hole + k]);
       if (sgn(twice_signed_area(hole)) > 0) return (why << "face " << fi << ": hole cycle counter-clockwise", why.str());
       if (hole.size() >= 3 && sgn(twice_signed_area(hole)) != 0 && locate(hole, p) != Location::Outside) {
         return (why << "face " << fi << ": interior point inside a hole", why.str());

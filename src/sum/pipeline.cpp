@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: Apache-2.0
+// The steps after decomposition shared by both paths: all convex sums, their union, the statistics.
+#include "sum/pipeline.hpp"
+
+namespace msum::detail {
+
+std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq,
+                                         SumStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<ConvexPiece> sums;
+  sums.reserve(pp.size() * pq.size());
+  for (const ConvexPiece& a : pp) {
+    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));
+  }
+  if (stats) {
+    stats->convex_sums = sums.size();
+    stats->ms_convex_sums = ms_since(t0);
+  }
+  return sums;
+}
+
+void unite_sums(const std::vector<ConvexPiece>& sums, const SumOptions& options, SumResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SumStats& stats = result.stats;
+  switch (options.union_method) {
+    case UnionMethod::Arrangement:
+      result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);
+      break;
+    case UnionMethod::DivideConquer:
+      result.polygons = union_divide_conquer(sums, &stats);
+      break;
+    case UnionMethod::Incremental:
+      result.polygons = union_incremental(sums, &stats);
+      break;
+  }
+  stats.ms_union = ms_since(t0);
+}
+
+void finish_stats(SumResult& result, const KernelCounters& counters) {
+  SumStats& stats = result.stats;
+  for (const RatPolygonWithHoles& poly : result.polygons) {
+    stats.output_vertices += poly.outer.size();
+    for (const RatRing& h : poly.holes) stats.output_vertices += h.size();
+    stats.holes += poly.holes.size();
+  }
+  stats.predicates_filtered = counters.filtered;
+  stats.predicates_exact = counters.exact;
+  stats.constructions = counters.constructions;
+}
+
+}  // namespace msum::detail

@@ -40,10 +40,18 @@ bool nearer(const std::vector<RatPoint>& v, const RayEdge& a, const RayEdge& b, 
 std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins) {
   const std::vector<RatPoint>& v = map.vertices();
   const auto& he = map.halfedges();
+  // Only edges whose height range (widened past the approximation error) holds some origin's
+  // height can ever be hit: the others are left out before the exact work (a map with a few
+  // holes shoots a few rays, and most of its edges span none of their heights).
+  std::vector<double> heights(origins.size());
+  for (std::size_t k = 0; k < origins.size(); ++k) heights[k] = origins[k].fy();
+  std::sort(heights.begin(), heights.end());
   std::vector<RayEdge> edges;
-  edges.reserve(map.edge_count());
   for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
     const std::uint32_t a = he[2 * e].origin, b = he[2 * e + 1].origin;
+    const double ylo = down(std::min(v[a].fy(), v[b].fy())), yhi = up(std::max(v[a].fy(), v[b].fy()));
+    const auto h = std::lower_bound(heights.begin(), heights.end(), ylo);
+    if (h == heights.end() || *h > yhi) continue;
     const Sign dy = compare_y(v[a], v[b]);
     if (dy == Sign::Zero) continue;  // horizontal edges never count (half-open rule)
     const bool a_low = dy == Sign::Negative;

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "msum/boolean.hpp"
 #include "msum/io.hpp"
 #include "msum/sum.hpp"
 #include "support/test_polygons.hpp"
@@ -149,6 +150,25 @@ TEST(Concurrency, SharedConvexSumsUnitedFromFourThreads) {
       } else if (!(tight_set_of_convex(sums) == expected_tight)) {
         ++mismatches;
       }
+    }
+  });
+  EXPECT_EQ(mismatches.load(), 0);
+}
+
+
+// Boolean operations on shared exact sets (a sum's rational result among them) from four threads.
+TEST(Concurrency, BooleansOnSharedSetsFromFourThreads) {
+  const PolygonSet p = load("random_part2.dat"), q = load("knife_part2.dat");
+  const RatPolygonSet a = minkowski_sum(p, q, options(DecompositionMethod::AngleBisector, UnionMethod::DivideConquer,
+                                                      false)).take().polygons;
+  const RatPolygonSet b = translated(a, RatPoint(mpq_class(7, 3), mpq_class(-5, 2)));
+  std::vector<std::string> expected;
+  for (BooleanOp op : kAllBooleanOps) expected.push_back(write_json(boolean_operation(a, b, op).polygons));
+  std::atomic<int> mismatches{0};
+  run_together([&](int t) {
+    for (std::size_t k = 0; k < std::size(kAllBooleanOps); ++k) {
+      const std::size_t i = (k + static_cast<std::size_t>(t)) % std::size(kAllBooleanOps);
+      if (write_json(boolean_operation(a, b, kAllBooleanOps[i]).polygons) != expected[i]) ++mismatches;
     }
   });
   EXPECT_EQ(mismatches.load(), 0);

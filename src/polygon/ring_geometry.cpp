@@ -10,31 +10,35 @@ namespace msum::detail {
 
 namespace {
 
-// Position of p along the line of the non-degenerate segment [a, b]: x when the segment is not
-// vertical, else y. Only used for points collinear with a and b.
-Coord along(const Point& a, const Point& b, const Point& p) { return a.x != b.x ? p.x : p.y; }
+// Order of two points collinear with the non-degenerate segment [a, b] along its line: by x when
+// the segment is not vertical, else by y.
+Sign compare_along(const Point& a, const Point& b, const Point& u, const Point& v) {
+  return a.x != b.x ? sign_of(u.x - v.x) : sign_of(u.y - v.y);
+}
+Sign compare_along(const RatPoint& a, const RatPoint& b, const RatPoint& u, const RatPoint& v) {
+  return compare_x(a, b) != Sign::Zero ? compare_x(u, v) : compare_y(u, v);
+}
 
-}  // namespace
-
-MeetResult meet(const Point& a, const Point& b, const Point& c, const Point& d) {
-  Sign o1 = orientation(a, b, c);
-  Sign o2 = orientation(a, b, d);
-  Sign o3 = orientation(c, d, a);
-  Sign o4 = orientation(c, d, b);
+// The meeting of [a, b] and [c, d] for grid or rational points: four orientations; collinear
+// segments compare their intervals along the common line.
+template <class P, class R>
+R meet_of(const P& a, const P& b, const P& c, const P& d) {
+  const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
   if (o1 == Sign::Zero && o2 == Sign::Zero) {
-    // Collinear: compare the parameter intervals along the common line.
-    Coord a0 = along(a, b, a), a1 = along(a, b, b);
-    Coord c0 = along(a, b, c), c1 = along(a, b, d);
-    if (a0 > a1) std::swap(a0, a1);
-    if (c0 > c1) std::swap(c0, c1);
-    Coord lo = std::max(a0, c0), hi = std::min(a1, c1);
-    if (lo > hi) return {};
-    if (lo < hi) return {Meet::Overlap, {}};
-    // A single common point: the endpoint at parameter lo.
-    for (const Point* p : {&a, &b, &c, &d}) {
-      if (along(a, b, *p) == lo) return {Meet::Touch, *p};
-    }
-    return {};  // unreachable: lo is the parameter of one of the four endpoints
+    auto cmp = [&](const P& u, const P& v) { return compare_along(a, b, u, v); };
+    const P* a0 = &a;
+    const P* a1 = &b;
+    const P* c0 = &c;
+    const P* c1 = &d;
+    if (cmp(*a0, *a1) == Sign::Positive) std::swap(a0, a1);
+    if (cmp(*c0, *c1) == Sign::Positive) std::swap(c0, c1);
+    const P* lo = cmp(*a0, *c0) == Sign::Negative ? c0 : a0;
+    const P* hi = cmp(*a1, *c1) == Sign::Negative ? a1 : c1;
+    const Sign s = cmp(*lo, *hi);
+    if (s == Sign::Positive) return {};
+    if (s == Sign::Negative) return {Meet::Overlap, {}};
+    return {Meet::Touch, *lo};  // a single common point: an endpoint
   }
   if (static_cast<int>(o1) * static_cast<int>(o2) > 0) return {};
   if (static_cast<int>(o3) * static_cast<int>(o4) > 0) return {};
@@ -44,6 +48,16 @@ MeetResult meet(const Point& a, const Point& b, const Point& c, const Point& d) 
   if (o3 == Sign::Zero) return {Meet::Touch, a};
   if (o4 == Sign::Zero) return {Meet::Touch, b};
   return {Meet::Cross, {}};
+}
+
+}  // namespace
+
+MeetResult meet(const Point& a, const Point& b, const Point& c, const Point& d) {
+  return meet_of<Point, MeetResult>(a, b, c, d);
+}
+
+RatMeetResult meet(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
+  return meet_of<RatPoint, RatMeetResult>(a, b, c, d);
 }
 
 bool on_ray(const Point& p, const Point& r, const Point& q) {
@@ -70,36 +84,6 @@ Location locate_point(const Ring& ring, const Point& p) {
     if (b_above ? o == Sign::Positive : o == Sign::Negative) inside = !inside;
   }
   return inside ? Location::Inside : Location::Outside;
-}
-
-RatMeetResult meet(const RatPoint& a, const RatPoint& b, const RatPoint& c, const RatPoint& d) {
-  // Same case analysis as the grid version; positions along the common line compare x when the
-  // line is not vertical, else y.
-  const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  const Sign o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 == Sign::Zero && o2 == Sign::Zero) {
-    const bool vertical = compare_x(a, b) == Sign::Zero;
-    auto cmp = [&](const RatPoint& u, const RatPoint& v) { return vertical ? compare_y(u, v) : compare_x(u, v); };
-    const RatPoint* a0 = &a;
-    const RatPoint* a1 = &b;
-    const RatPoint* c0 = &c;
-    const RatPoint* c1 = &d;
-    if (cmp(*a0, *a1) == Sign::Positive) std::swap(a0, a1);
-    if (cmp(*c0, *c1) == Sign::Positive) std::swap(c0, c1);
-    const RatPoint* lo = cmp(*a0, *c0) == Sign::Negative ? c0 : a0;
-    const RatPoint* hi = cmp(*a1, *c1) == Sign::Negative ? a1 : c1;
-    const Sign s = cmp(*lo, *hi);
-    if (s == Sign::Positive) return {};
-    if (s == Sign::Negative) return {Meet::Overlap, {}};
-    return {Meet::Touch, *lo};
-  }
-  if (static_cast<int>(o1) * static_cast<int>(o2) > 0) return {};
-  if (static_cast<int>(o3) * static_cast<int>(o4) > 0) return {};
-  if (o1 == Sign::Zero) return {Meet::Touch, c};
-  if (o2 == Sign::Zero) return {Meet::Touch, d};
-  if (o3 == Sign::Zero) return {Meet::Touch, a};
-  if (o4 == Sign::Zero) return {Meet::Touch, b};
-  return {Meet::Cross, {}};
 }
 
 bool on_ray(const RatPoint& p, const RatPoint& r, const RatPoint& q) {

@@ -18,6 +18,10 @@ struct Segment {
   RatPoint b;
 };
 
+/// Sorts chords by their ends (lexicographically) and drops repeats (a slab chord shot from both
+/// of its ends, given with the same orientation).
+void sort_unique(std::vector<Segment>& chords);
+
 /// The boundary of a polygon with holes as rings with the region on the left of every edge
 /// (outer ring counter-clockwise, holes clockwise). Rings may touch each other at isolated
 /// points; where a vertex of one ring lies inside an edge of another, that edge is split there,

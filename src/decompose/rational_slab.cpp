@@ -119,14 +119,7 @@ std::vector<ConvexPiece> rational_slab(const RatPolygonWithHoles& polygon) {
       }
     }
   }
-  auto less = [](const Segment& s, const Segment& t) {
-    const Sign first = compare_xy(s.a, t.a);
-    return first != Sign::Zero ? first == Sign::Negative : compare_xy(s.b, t.b) == Sign::Negative;
-  };
-  std::sort(chords.begin(), chords.end(), less);
-  chords.erase(std::unique(chords.begin(), chords.end(),
-                           [](const Segment& s, const Segment& t) { return s.a == t.a && s.b == t.b; }),
-               chords.end());
+  sort_unique(chords);
   std::vector<ConvexPiece> pieces = trace_faces(boundary, chords);
   mpq_class total = 0, expected = twice_signed_area(polygon.outer);
   for (const RatRing& h : polygon.holes) expected += twice_signed_area(h);  // clockwise: negative

@@ -40,14 +40,7 @@ MethodOutput slab(const PolygonWithHoles& polygon, const Point& direction) {
       }
     }
   }
-  auto less = [](const Segment& s, const Segment& t) {
-    const Sign first = compare_xy(s.a, t.a);
-    return first != Sign::Zero ? first == Sign::Negative : compare_xy(s.b, t.b) == Sign::Negative;
-  };
-  std::sort(chords.begin(), chords.end(), less);
-  chords.erase(std::unique(chords.begin(), chords.end(),
-                           [](const Segment& s, const Segment& t) { return s.a == t.a && s.b == t.b; }),
-               chords.end());
+  sort_unique(chords);
   MethodOutput out;
   out.chords = chords.size();
   out.pieces = trace_faces(boundary.edges, chords);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Faces of a polygon cut by chords, traced in the planar map (arrangement module).
+// Faces of a polygon cut by chords, traced in the planar map (arrangement module); chord dedup.
 //
 // Boundary segments enter the map with weight +1 in their direction (region on the left), each
 // chord twice, once each way, so that its multiplicities cancel and it separates faces of equal
@@ -10,10 +10,23 @@
 // pieces (a slab chord shot from both of its ends). Chords never cross each other or the
 // boundary, so the map adds no crossing. Cost: the planar map's, O((n + c) log(n + c)) for n
 // boundary segments and c chords when their boxes overlap little.
+#include <algorithm>
+
 #include "decompose/decompose_internal.hpp"
 #include "msum/arrangement.hpp"
 
 namespace msum::decompose_detail {
+
+void sort_unique(std::vector<Segment>& chords) {
+  auto less = [](const Segment& s, const Segment& t) {
+    const Sign first = compare_xy(s.a, t.a);
+    return first != Sign::Zero ? first == Sign::Negative : compare_xy(s.b, t.b) == Sign::Negative;
+  };
+  std::sort(chords.begin(), chords.end(), less);
+  chords.erase(std::unique(chords.begin(), chords.end(),
+                           [](const Segment& s, const Segment& t) { return s.a == t.a && s.b == t.b; }),
+               chords.end());
+}
 
 std::vector<RatRing> trace_faces(const std::vector<Segment>& boundary, const std::vector<Segment>& chords) {
   std::vector<WeightedSegment> segments;

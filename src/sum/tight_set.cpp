@@ -12,7 +12,6 @@
 // the arrangement: that is where tight segments live.
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "msum/arrangement.hpp"
 #include "msum/sum.hpp"
@@ -91,46 +90,21 @@ TightSet tight_set_of_convex(const std::vector<ConvexPiece>& pieces) {
     has_edge[h.origin] = 1;
     if (h.coverage == 0) all_covered[h.origin] = 0;
   }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> tight_edges;  // (u, v), u < v
+  std::vector<char> tight_edge(arr.edge_count(), 0), on_tight_edge(v.size(), 0);
   for (std::size_t e = 0; e < he.size(); e += 2) {
     if (he[e].coverage == 0 || he[e + 1].coverage == 0) continue;
     const std::uint32_t a = he[e].origin, b = he[e + 1].origin;
     const RatPoint mid((v[a].x() + v[b].x()) / 2, (v[a].y() + v[b].y()) / 2);
-    if (!grid.inside_some_piece(mid)) tight_edges.emplace_back(std::min(a, b), std::max(a, b));
-  }
-  std::sort(tight_edges.begin(), tight_edges.end());
-
-  // Maximal segments: follow each chain of collinear tight edges from its first edge.
-  std::unordered_multimap<std::uint32_t, std::uint32_t> from, to;
-  std::vector<char> on_tight_edge(v.size(), 0);
-  for (const auto& [a, b] : tight_edges) {
-    from.emplace(a, b);
-    to.emplace(b, a);
+    if (grid.inside_some_piece(mid)) continue;
+    tight_edge[e / 2] = 1;
     on_tight_edge[a] = on_tight_edge[b] = 1;
   }
-  auto continues = [&](std::uint32_t a, std::uint32_t b, const std::unordered_multimap<std::uint32_t, std::uint32_t>& m,
-                       std::uint32_t at) -> std::int64_t {
-    auto [lo, hi] = m.equal_range(at);
-    for (auto it = lo; it != hi; ++it) {
-      if (orientation(v[a], v[b], v[it->second]) == Sign::Zero) return it->second;
-    }
-    return -1;
-  };
-  for (const auto& [a, b] : tight_edges) {
-    if (continues(a, b, to, a) >= 0) continue;  // not the first edge of its chain
-    std::uint32_t end = b;
-    for (std::int64_t next; (next = continues(a, end, from, end)) >= 0;) end = static_cast<std::uint32_t>(next);
-    out.segments.emplace_back(v[a], v[end]);
-  }
+  std::vector<char> tight_vertex(v.size(), 0);
   for (std::uint32_t i = 0; i < v.size(); ++i) {
-    if (has_edge[i] && all_covered[i] && !on_tight_edge[i] && !grid.inside_some_piece(v[i])) out.points.push_back(v[i]);
+    tight_vertex[i] = has_edge[i] && all_covered[i] && !on_tight_edge[i] && !grid.inside_some_piece(v[i]);
   }
-  // Points come in vertex order, which is lexicographic; segments are sorted by their ends, so
-  // that every decomposition prints the same list.
-  std::sort(out.segments.begin(), out.segments.end(), [](const auto& s, const auto& t) {
-    const Sign first = compare_xy(s.first, t.first);
-    return first != Sign::Zero ? first == Sign::Negative : compare_xy(s.second, t.second) == Sign::Negative;
-  });
+  // Maximal segments and isolated points, sorted, so that every decomposition prints the same list.
+  out = arr.points_and_segments(tight_edge, tight_vertex);
   return out;
 }
 

@@ -11,27 +11,24 @@
 #include <chrono>
 
 #include "arrangement/split_segments.hpp"
+#include "kernel/name_table.hpp"
 #include "msum/arrangement.hpp"
 #include "msum/boolean.hpp"
 #include "msum/error.hpp"
 
 namespace msum {
 
-std::string_view to_string(BooleanOp op) {
-  switch (op) {
-    case BooleanOp::Union: return "union";
-    case BooleanOp::Intersection: return "intersection";
-    case BooleanOp::Difference: return "difference";
-    case BooleanOp::SymmetricDifference: return "xor";
-  }
-  return "?";
-}
+namespace {
+constexpr detail::NameTable<BooleanOp, 4> kBooleanOps{{{
+    {BooleanOp::Union, "union"},
+    {BooleanOp::Intersection, "intersection"},
+    {BooleanOp::Difference, "difference"},
+    {BooleanOp::SymmetricDifference, "xor"},
+}}};
+}  // namespace
 
-std::optional<BooleanOp> parse_boolean_op(std::string_view name) {
-  for (BooleanOp op : kAllBooleanOps)
-    if (to_string(op) == name) return op;
-  return std::nullopt;
-}
+std::string_view to_string(BooleanOp op) { return kBooleanOps.name(op); }
+std::optional<BooleanOp> parse_boolean_op(std::string_view name) { return kBooleanOps.parse(name); }
 
 namespace {
 

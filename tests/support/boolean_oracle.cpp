@@ -136,15 +136,7 @@ RatRing rat_ring(const QRing& r) {
 
 }  // namespace
 
-const char* op_name(BooleanOp op) {
-  switch (op) {
-    case BooleanOp::Union: return "union";
-    case BooleanOp::Intersection: return "intersection";
-    case BooleanOp::Difference: return "difference";
-    case BooleanOp::SymmetricDifference: return "xor";
-  }
-  return "?";
-}
+std::string op_name(BooleanOp op) { return std::string(to_string(op)); }  // the library's names
 
 std::optional<bool> in_boolean(const QRegion& a, const QRegion& b, BooleanOp op, const QPoint& z) {
   const Where wa = locate(a, z), wb = locate(b, z);

@@ -16,7 +16,7 @@
 namespace msum::oracle {
 
 /// "union", "intersection", "difference", "xor" (msum's names, without calling msum).
-const char* op_name(BooleanOp op);
+std::string op_name(BooleanOp op);
 
 /// Is z in the interior of op(A, B)? Decided from where z lies in A and in B; nullopt when z is
 /// on the boundary of A or of B (the regularised result cannot be read off there).

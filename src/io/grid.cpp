@@ -244,6 +244,16 @@ int own_exponent(const ParsedInput& input, std::size_t p) {
   return k;
 }
 
+// Rings written closed, as WKT and GeoJSON write them, fail as a zero-length edge in .dat: say so.
+void add_closed_dat_ring_hint(const ParsedInput& input, std::size_t p, Error& e) {
+  if (input.format != ".dat" || e.ring < 0 || static_cast<std::size_t>(e.ring) >= input.polygons[p].size()) return;
+  const RatRing& ring = input.polygons[p][static_cast<std::size_t>(e.ring)];
+  if (ring.size() >= 2 && ring.front() == ring.back()) {
+    e.message += "; note that .dat rings are not closed (the edge back to the first vertex is implied): "
+                 "drop the last vertex, which repeats the first";
+  }
+}
+
 /// The validation error of polygon `p`, told on the grid of that polygon alone. The common grid
 /// may be finer because of the other input; its coordinates (10^k times this file's) and a note
 /// about a scale this file never asked for would only confuse. Scaling by a power of ten changes
@@ -265,14 +275,7 @@ Error invalid_polygon(const ParsedInput& input, std::size_t p, const GridMapping
   }
   e.file = input.file;
   e.polygon = static_cast<int>(p);
-  // Rings written closed, as WKT and GeoJSON write them, fail as a zero-length edge in .dat.
-  if (input.format == ".dat" && e.ring >= 0 && static_cast<std::size_t>(e.ring) < input.polygons[p].size()) {
-    const RatRing& ring = input.polygons[p][static_cast<std::size_t>(e.ring)];
-    if (ring.size() >= 2 && ring.front() == ring.back()) {
-      e.message += "; note that .dat rings are not closed (the edge back to the first vertex is implied): "
-                   "drop the last vertex, which repeats the first";
-    }
-  }
+  add_closed_dat_ring_hint(input, p, e);
   if (k > 0) {
     e.message += " (grid coordinates: input multiplied by 10^" + std::to_string(k) + (mapping.snapped ? ", rounded" : "") +
                  ")";
@@ -337,13 +340,7 @@ Error invalid_in_input_units(const ParsedInput& input, std::size_t p, Error grid
   if (exact) e.message += grid_note;
   e.file = input.file;
   e.polygon = static_cast<int>(p);
-  if (input.format == ".dat" && e.ring >= 0 && static_cast<std::size_t>(e.ring) < input.polygons[p].size()) {
-    const RatRing& ring = input.polygons[p][static_cast<std::size_t>(e.ring)];
-    if (ring.size() >= 2 && ring.front() == ring.back()) {
-      e.message += "; note that .dat rings are not closed (the edge back to the first vertex is implied): "
-                   "drop the last vertex, which repeats the first";
-    }
-  }
+  add_closed_dat_ring_hint(input, p, e);
   return e;
 }
 

@@ -27,18 +27,14 @@
 #include "oracle/cgal_bridge.hpp"
 #include "support/boolean_oracle.hpp"
 #include "support/generators.hpp"
+#include "support/median.hpp"
 
 namespace {
 
 using namespace msum;
 using namespace msum::oracle;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
+using test::median;
 
 std::string fmt(double v) {
   char buf[32];

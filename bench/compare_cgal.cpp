@@ -25,18 +25,14 @@
 #include "msum/sum.hpp"
 #include "oracle/cgal_bridge.hpp"
 #include "support/exact_region.hpp"
+#include "support/median.hpp"
 
 namespace {
 
 using namespace msum;
 using namespace msum::oracle;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
+using test::median;
 
 std::optional<PolygonSet> read_pair(const std::string& a_spec, const std::string& b_spec, PolygonSet* q) {
   Result<ParsedInput> a = parse_polygon_file(a_spec);

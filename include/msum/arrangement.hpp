@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "msum/polygon.hpp"
@@ -43,6 +44,19 @@ struct SupportedRings {
   std::vector<std::uint32_t> groups;
   static constexpr std::uint32_t kNoGroup = UINT32_MAX;
 };
+
+/// The boundary of the union of the regions bounded by `a` and by `b` (each: rings with the
+/// region on their left that meet only at common vertices, every ring's edge k running from
+/// vertex k to k + 1 in the direction line_points[line0] -> line_points[line1]), as rings of the
+/// same kind in one group. Only the edges near the other region are cut and classified
+/// (src/arrangement/region_union.cpp); no faces are built. nullopt when a point's double
+/// approximation is unreliable (then use a PlanarMap of both). `cut` receives the number of
+/// vertices and edges of the edges cut (the window near both regions).
+struct CutSize {
+  std::size_t vertices = 0, edges = 0;
+};
+std::optional<SupportedRings> unite_regions(const SupportedRings& a, const SupportedRings& b,
+                                            const std::vector<const RatPoint*>& line_points, CutSize* cut = nullptr);
 
 /// Where a point lies in a planar map.
 struct MapLocation {

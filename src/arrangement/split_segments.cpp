@@ -101,29 +101,92 @@ bool same_point(const PoolKey& ka, const PoolKey& kb, const RatPoint& a, const R
   return compare_xy(a, b) == Sign::Zero;
 }
 
+
+std::vector<PoolKey> pool_keys(const std::vector<RatPoint>& pool, std::size_t first, std::size_t end) {
+  std::vector<PoolKey> keys(end - first);
+  for (std::size_t i = first; i < end; ++i) {
+    const RatPoint& p = pool[i];
+    keys[i - first] = {p.fx(), p.fy(), static_cast<std::uint32_t>(i),
+                       p.is_small() ? kExactDouble | kFilterable : p.filterable() ? kFilterable : 0u};
+  }
+  return keys;
+}
+
+// Permutes the pool into the order of `keys` (position k receives point keys[k].index) in place
+// and keeps the first of each run of equal points, so the pool becomes a list of distinct points
+// in that order, with no second array of points. Returns each old index's new position.
+std::vector<std::uint32_t> sort_and_merge(std::vector<RatPoint>& pool, const std::vector<PoolKey>& keys) {
+  std::vector<std::uint32_t> vertex_of(pool.size());
+  std::vector<std::uint32_t> from(pool.size());
+  for (std::uint32_t k = 0; k < keys.size(); ++k) from[k] = keys[k].index;
+  for (std::uint32_t k = 0; k < from.size(); ++k) {
+    if (from[k] == k) continue;
+    RatPoint held = std::move(pool[k]);
+    std::uint32_t j = k;
+    for (;;) {
+      const std::uint32_t n = from[j];
+      from[j] = j;
+      if (n == k) {
+        pool[j] = std::move(held);
+        break;
+      }
+      pool[j] = std::move(pool[n]);
+      j = n;
+    }
+  }
+  std::uint32_t count = 0;
+  for (std::uint32_t k = 0; k < keys.size(); ++k) {
+    if (k == 0 || !same_point(keys[k - 1], keys[k], pool[count - 1], pool[k])) {
+      if (count != k) pool[count] = std::move(pool[k]);
+      ++count;
+    }
+    vertex_of[keys[k].index] = count - 1;
+  }
+  pool.resize(count);
+  return vertex_of;
+}
+
 }  // namespace
 
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& input,
-                           const PlanarMapOptions& options, const std::vector<const RatPoint*>* lines) {
+                           const PlanarMapOptions& options, const std::vector<const RatPoint*>* lines,
+                           bool keep_pool_vertices) {
   const std::uint32_t labels = options.labels;
   const bool drop_cancelled = options.drop_cancelled;
   // A segment's line points: in `lines` when given (they are no vertices), else in the pool.
   auto line_point = [&](std::uint32_t i) -> const RatPoint& { return lines ? *(*lines)[i] : pool[i]; };
   SplitResult out;
   out.labels = labels;
+  auto by_point = [&](const PoolKey& a, const PoolKey& b) {
+    const Sign s = compare_keys(a, b);
+    return (s == Sign::Zero ? compare_xy(pool[a.index], pool[b.index]) : s) == Sign::Negative;
+  };
+  // Equal input points become one pool point first, so that segments meeting at a common end
+  // are recognised by index, and their tests need no exact arithmetic (such points are exact
+  // zeros of the side tests, which no filter can certify).
+  std::vector<std::uint32_t> input_point;  // old pool index -> its distinct point
+  {
+    std::vector<PoolKey> keys = pool_keys(pool, 0, pool.size());
+    std::sort(keys.begin(), keys.end(), by_point);
+    input_point = sort_and_merge(pool, keys);
+  }
+  const std::size_t distinct = pool.size();  // crossings are appended after these
+  auto pool_point = [&](std::uint32_t i) { return input_point[i]; };
+  // Line points in the pool are pool points too.
+  auto line_index = [&](std::uint32_t i) { return lines ? i : input_point[i]; };
   std::vector<Seg> segs;
   segs.reserve(input.size());
   for (std::uint32_t k = 0; k < input.size(); ++k) {
     const IndexedSegment& s = input[k];
     if (s.weight == 0) continue;
     MSUM_CHECK(s.label < labels);
-    const RatPoint &p = pool[s.source], &q = pool[s.target];
-    Sign order = compare_xy(p, q);
-    if (order == Sign::Zero) continue;
-    const bool forward = order == Sign::Negative;
+    const std::uint32_t source = pool_point(s.source), target = pool_point(s.target);
+    if (source == target) continue;
+    const RatPoint &p = pool[source], &q = pool[target];
+    const bool forward = source < target;  // the pool is in lexicographic order
     Seg g;
-    g.a = forward ? s.source : s.target;
-    g.b = forward ? s.target : s.source;
+    g.a = forward ? source : target;
+    g.b = forward ? target : source;
     g.w = forward ? s.weight : -s.weight;
     g.label = s.label;
     g.input = k;
@@ -133,9 +196,10 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
       g.l0 = g.a;
       g.l1 = g.b;
     } else {
-      const bool line_forward = compare_xy(line_point(s.line0), line_point(s.line1)) == Sign::Negative;
-      g.l0 = line_forward ? s.line0 : s.line1;
-      g.l1 = line_forward ? s.line1 : s.line0;
+      const std::uint32_t l0 = line_index(s.line0), l1 = line_index(s.line1);
+      const bool line_forward = compare_xy(line_point(l0), line_point(l1)) == Sign::Negative;
+      g.l0 = line_forward ? l0 : l1;
+      g.l1 = line_forward ? l1 : l0;
     }
     g.xlo = down(std::min(p.fx(), q.fx()));
     g.xhi = up(std::max(p.fx(), q.fx()));
@@ -219,49 +283,17 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     }
   }
 
-  // Merge equal points: vertex ids in lexicographic order. Sorted as compact keys (the double
-  // approximations), exact comparisons only where the filter cannot prove the order.
-  std::vector<PoolKey> keys(pool.size());
-  for (std::uint32_t i = 0; i < pool.size(); ++i) {
-    const RatPoint& p = pool[i];
-    keys[i] = {p.fx(), p.fy(), i, p.is_small() ? kExactDouble | kFilterable : p.filterable() ? kFilterable : 0u};
-  }
-  std::sort(keys.begin(), keys.end(), [&](const PoolKey& a, const PoolKey& b) {
-    const Sign s = compare_keys(a, b);
-    return (s == Sign::Zero ? compare_xy(pool[a.index], pool[b.index]) : s) == Sign::Negative;
-  });
-  // Permute the pool into sorted order in place (new position k holds old keys[k].index), then
-  // keep the first of each run of equal points: the pool becomes the vertex list, with no second
-  // array of points.
-  std::vector<std::uint32_t> vertex_of(pool.size());
+  // Merge equal points: vertex ids in lexicographic order. The input points are sorted and
+  // distinct already; sort the crossings alone and merge the two lists.
+  std::vector<PoolKey> keys = pool_keys(pool, distinct, pool.size());
+  std::sort(keys.begin(), keys.end(), by_point);
   {
-    std::vector<std::uint32_t> from(pool.size());
-    for (std::uint32_t k = 0; k < keys.size(); ++k) from[k] = keys[k].index;
-    for (std::uint32_t k = 0; k < from.size(); ++k) {
-      if (from[k] == k) continue;
-      RatPoint held = std::move(pool[k]);
-      std::uint32_t j = k;
-      for (;;) {
-        const std::uint32_t n = from[j];
-        from[j] = j;
-        if (n == k) {
-          pool[j] = std::move(held);
-          break;
-        }
-        pool[j] = std::move(pool[n]);
-        j = n;
-      }
-    }
-    std::uint32_t count = 0;
-    for (std::uint32_t k = 0; k < keys.size(); ++k) {
-      if (k == 0 || !same_point(keys[k - 1], keys[k], pool[count - 1], pool[k])) {
-        if (count != k) pool[count] = std::move(pool[k]);
-        ++count;
-      }
-      vertex_of[keys[k].index] = count - 1;
-    }
-    pool.resize(count);
+    std::vector<PoolKey> merged(pool.size());
+    const std::vector<PoolKey> inputs = pool_keys(pool, 0, distinct);
+    std::merge(inputs.begin(), inputs.end(), keys.begin(), keys.end(), merged.begin(), by_point);
+    keys = std::move(merged);
   }
+  std::vector<std::uint32_t> vertex_of = sort_and_merge(pool, keys);
   std::vector<PoolKey>().swap(keys);
   out.vertices = std::move(pool);
 
@@ -290,7 +322,12 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     }
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(splits);  // done with: lower the peak
-  std::vector<std::uint32_t>().swap(vertex_of);
+  if (keep_pool_vertices) {
+    out.pool_vertex.resize(input_point.size());
+    for (std::size_t i = 0; i < input_point.size(); ++i) out.pool_vertex[i] = vertex_of[input_point[i]];
+  } else {
+    std::vector<std::uint32_t>().swap(vertex_of);
+  }
   std::sort(pieces.begin(), pieces.end());
   out.edges.reserve(pieces.size());
   out.counts.reserve(pieces.size() * 2 * labels);

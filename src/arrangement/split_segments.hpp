@@ -22,6 +22,8 @@ struct SplitResult {
   std::vector<SplitEdge> edges;      ///< sorted by (u, v), distinct
   /// Per edge and label: multiplicity u -> v, then v -> u (counts[(e * labels + l) * 2 + k]).
   std::vector<std::uint32_t> counts;
+  /// The vertex of each pool point (filled only when asked for: split_segments' keep_pool_vertices).
+  std::vector<std::uint32_t> pool_vertex;
   std::size_t candidate_pairs = 0;
   std::size_t crossings = 0;
 };
@@ -46,7 +48,9 @@ struct IndexedSegment {
 /// every label are dropped. `pool` holds the endpoints (it is consumed; repeats are allowed).
 /// With `lines`, every segment's line0 and line1 index that table of points instead of the pool
 /// (its points do not become vertices; a table of pointers, so callers need not copy points).
+/// With `keep_pool_vertices`, SplitResult::pool_vertex says which vertex each pool point became.
 SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<IndexedSegment>& segments,
-                           const PlanarMapOptions& options, const std::vector<const RatPoint*>* lines = nullptr);
+                           const PlanarMapOptions& options, const std::vector<const RatPoint*>* lines = nullptr,
+                           bool keep_pool_vertices = false);
 
 }  // namespace msum::detail

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Merging union boundaries in the planar map, with crossings computed from the convex sums' edges.
 //
-// A partial union is kept as its boundary edges only. Merging k of them builds one planar map
+// A partial union is kept as its boundary edges only. Two are merged by unite_two (edge
+// classification near the other part, region_union.cpp, no faces). Where a point's double
+// approximation is unreliable, merge_boundaries instead builds one planar map
 // of all their edges (label 0, weight +1 with the region on the left, so windings count how
 // many parts cover a face), and reads back the edges with covered faces on their left and none
 // on their right. Each map edge remembers the input segment it lies on (PlanarMap::support), so
@@ -110,21 +112,32 @@ Boundary read_boundary(const PlanarMap& map, const std::vector<const Boundary*>&
 
 }  // namespace
 
-Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size,
-                          std::vector<RatPolygonWithHoles>* polygons) {
+Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size) {
   // Each part's edges meet only at common vertices: one group per part.
   std::vector<const SupportedRings*> rings;
   rings.reserve(parts.size());
   for (const Boundary* b : parts) rings.push_back(&b->rings);
   const PlanarMap map(rings, lines.points, PlanarMapOptions{1, true});
   if (size) *size = {map.vertex_count(), map.edge_count(), map.bounded_face_count()};
-  if (polygons) {
-    std::vector<char> covered(map.faces().size());
-    for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = map.winding(f, 0) > 0;
-    *polygons = map.region_polygons(covered);
-    return {};
-  }
   return read_boundary(map, parts);
+}
+
+Boundary unite_two(const Boundary& a, const Boundary& b, const SumLines& lines, ArrangementSize* size) {
+  CutSize cut;
+  std::optional<SupportedRings> rings = unite_regions(a.rings, b.rings, lines.points, &cut);
+  if (!rings) return merge_boundaries({&a, &b}, lines, size);
+  if (size) *size = {cut.vertices, cut.edges, 0};
+  Boundary out;
+  out.rings = std::move(*rings);
+  Box box;
+  for (const SupportedVertex& v : out.rings.vertices) {
+    box.xlo = std::min(box.xlo, v.point.fx());
+    box.xhi = std::max(box.xhi, v.point.fx());
+    box.ylo = std::min(box.ylo, v.point.fy());
+    box.yhi = std::max(box.yhi, v.point.fy());
+  }
+  out.box = box.widened();
+  return out;
 }
 
 std::vector<RatPolygonWithHoles> boundary_polygons(const Boundary& boundary, const SumLines& lines) {

@@ -33,10 +33,13 @@ struct Boundary {
 Boundary piece_boundary(const SumLines& lines, const std::vector<ConvexPiece>& pieces, std::size_t i);
 
 /// The boundary of the union of the regions bounded by `parts` (one planar map of their edges).
-/// Reports the size of the map built. With `polygons` (the last merge), the union's canonical
-/// polygons are read from that map instead, and the returned boundary is empty.
-Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size,
-                          std::vector<RatPolygonWithHoles>* polygons = nullptr);
+/// Reports the size of the map built.
+Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLines& lines, ArrangementSize* size);
+
+/// The boundary of the union of two regions by edge classification (unite_regions: no faces
+/// built; a planar map only if a point's approximation is unreliable). Reports the size of the
+/// part that was cut (faces: 0) or of the map.
+Boundary unite_two(const Boundary& a, const Boundary& b, const SumLines& lines, ArrangementSize* size);
 
 /// The region bounded by a boundary as canonical polygons with holes (via the planar map's faces).
 std::vector<RatPolygonWithHoles> boundary_polygons(const Boundary& boundary, const SumLines& lines);

@@ -2,13 +2,16 @@
 // Union of convex pieces by divide and conquer (paper Section 2, Remark 1) and incrementally.
 //
 // Divide and conquer: unite the two halves of the piece list recursively and merge their
-// boundaries in one arrangement; intersections inside either half's union are never built.
-// Groups of at most kLeafPieces pieces go into one arrangement directly. The pipeline lists the
-// sums P_i + Q_j with j varying fastest, so neighbours in the list overlap (a Hilbert order of
-// the pieces was tried and was slower on fork and star).
+// boundaries; intersections inside either half's union are never built. A merge cuts and
+// classifies only the edges near the other half (unite_regions, region_union.cpp): no faces,
+// and edges far from the other half pass through untouched. Binary merges down to single
+// pieces cost less than one planar map per group of 2, 4 or 8 pieces (measured: fewer
+// instructions on every CGAL bench pair but comb). The pipeline lists the sums P_i + Q_j with
+// j varying fastest, so neighbours in the list overlap and share edges (a Hilbert order, and
+// kd orders of the sums or of the P pieces, were tried and cost more on most bench pairs).
 // Incremental: add pieces one at a time to the running union, in a seeded random order (the
-// paper's incremental union algorithm). Both merge boundaries in the planar map
-// (union_boundary.cpp), keeping each edge on its convex-sum line.
+// paper's incremental union algorithm), by the same merge: each insertion cuts only the edges
+// of the running union near the new piece. Edges keep their convex-sum lines throughout.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -32,39 +35,23 @@ struct MergeStats {
   }
 };
 
-// With `polygons` (the last merge), they receive the union when a map is built (the returned
-// boundary is then empty), which saves building one more map of the final boundary.
-Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats& ms,
-               std::vector<RatPolygonWithHoles>* polygons = nullptr) {
+Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats& ms) {
   if (a.box.disjoint(b.box)) {
     // Disjoint boxes: the union's boundary is both boundaries as they are.
     a.append(b, 0);  // rings from both keep meeting at common vertices only
     return a;
   }
   detail::ArrangementSize size;
-  Boundary out = detail::merge_boundaries({&a, &b}, lines, &size, polygons);
+  Boundary out = detail::unite_two(a, b, lines, &size);
   ms.note(size);
   return out;
 }
 
-// Below this many pieces, one arrangement of all of them is cheaper than more merges.
-constexpr std::size_t kLeafPieces = 4;
-
 Boundary unite(const std::vector<ConvexPiece>& pieces, const detail::SumLines& lines, std::size_t lo, std::size_t hi,
-               MergeStats& ms, std::vector<RatPolygonWithHoles>* polygons = nullptr) {
+               MergeStats& ms) {
   if (hi - lo == 1) return detail::piece_boundary(lines, pieces, lo);  // a convex sum is its own boundary
-  if (hi - lo <= kLeafPieces) {
-    std::vector<Boundary> group;
-    for (std::size_t i = lo; i < hi; ++i) group.push_back(detail::piece_boundary(lines, pieces, i));
-    std::vector<const Boundary*> parts;
-    for (const Boundary& b : group) parts.push_back(&b);
-    detail::ArrangementSize size;
-    Boundary out = detail::merge_boundaries(parts, lines, &size, polygons);
-    ms.note(size);
-    return out;
-  }
   const std::size_t mid = lo + (hi - lo) / 2;
-  return merge(unite(pieces, lines, lo, mid, ms), unite(pieces, lines, mid, hi, ms), lines, ms, polygons);
+  return merge(unite(pieces, lines, lo, mid, ms), unite(pieces, lines, mid, hi, ms), lines, ms);
 }
 
 void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const MergeStats& ms) {
@@ -84,10 +71,8 @@ std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPi
   if (pieces.empty()) return {};
   const detail::SumLines lines(pieces);
   MergeStats ms;
-  std::vector<RatPolygonWithHoles> polygons;
-  const Boundary boundary = unite(pieces, lines, 0, pieces.size(), ms, &polygons);
+  const Boundary boundary = unite(pieces, lines, 0, pieces.size(), ms);
   fill_stats(stats, pieces, ms);
-  if (boundary.rings.vertices.empty()) return polygons;  // the last merge built them
   return detail::boundary_polygons(boundary, lines);
 }
 

@@ -1,0 +1,421 @@
+// SPDX-License-Identifier: Apache-2.0
+// The union of two regions from their boundaries, by classifying edges instead of building faces.
+//
+// This is the merge step of the divide-and-conquer union (paper Section 2, Remark 1) without a
+// planar map. A region is given by its boundary rings (interior on the left, rings meeting only
+// at common vertices). The union's boundary consists of the edges of each boundary that lie
+// outside the other region, plus the edges the two share running the same way; shared edges
+// running opposite ways separate two covered sides and go.
+//
+//  1. Window: an edge of A whose box misses B's box lies outside B and is kept as it is (and the
+//     same for B). Only the other edges ("window edges") are cut at their mutual crossings
+//     (split_segments, pairs of A and B only), so a merge costs about its window, not its size.
+//  2. Classify every cut edge of one boundary alone against the other region:
+//     - at a vertex on the other boundary, by the wedge test: the edge runs inside B exactly when
+//       the first edge of B clockwise from it around that vertex leaves the vertex (B's interior
+//       lies counter-clockwise of its outgoing edges); directions come from the supporting lines,
+//       so the tests stay on input-sized integers;
+//     - elsewhere the edge and its neighbours along A share one status up to the next vertex on B
+//       (a union-find over the vertices off B); a group takes it from a vertex outside B's box,
+//       from a wedge test at one of its ends on B, or else from one exact ray-parity test against
+//       all of B's edges (a ring of A that B's edges do not touch).
+//  3. Chain the kept edges and the untouched runs of window-free edges into closed rings, joining
+//     collinear pieces across vertices that no other kept edge touches.
+// Every test is an exact predicate. Cost: the window's split (O((w + I) log w) for w window
+// edges and I crossings) plus linear work, and one O(|B|) parity test per untouched group.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "arrangement/split_segments.hpp"
+#include "msum/arrangement.hpp"
+#include "msum/error.hpp"
+
+namespace msum {
+
+namespace {
+
+constexpr std::uint32_t kNone = UINT32_MAX;
+
+struct Bounds {
+  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+  bool filterable = true;  // every point's approximation is within 2^-51 relative
+};
+
+// The points' box, widened past the approximation error (relative 2^-40, as exact_box.cpp).
+Bounds bounds_of(const SupportedRings& rings) {
+  Bounds b;
+  for (const SupportedVertex& v : rings.vertices) {
+    b.filterable = b.filterable && v.point.filterable();
+    b.xlo = std::min(b.xlo, v.point.fx());
+    b.xhi = std::max(b.xhi, v.point.fx());
+    b.ylo = std::min(b.ylo, v.point.fy());
+    b.yhi = std::max(b.yhi, v.point.fy());
+  }
+  const double mx = (std::fabs(b.xlo) + std::fabs(b.xhi)) * 0x1p-40 + 0x1p-1000;
+  const double my = (std::fabs(b.ylo) + std::fabs(b.yhi)) * 0x1p-40 + 0x1p-1000;
+  b.xlo -= mx;
+  b.xhi += mx;
+  b.ylo -= my;
+  b.yhi += my;
+  return b;
+}
+
+// Could segment pq meet the box? (Its own box, widened by its approximation error.)
+bool may_meet(const RatPoint& p, const RatPoint& q, const Bounds& b) {
+  const double e = 0x1p-49;
+  const double xlo = std::min(p.fx(), q.fx()), xhi = std::max(p.fx(), q.fx());
+  const double ylo = std::min(p.fy(), q.fy()), yhi = std::max(p.fy(), q.fy());
+  return !(xhi + std::fabs(xhi) * e < b.xlo || xlo - std::fabs(xlo) * e > b.xhi || yhi + std::fabs(yhi) * e < b.ylo ||
+           ylo - std::fabs(ylo) * e > b.yhi);
+}
+
+// Is p certainly outside the box (so outside the region the box encloses)?
+bool outside(const RatPoint& p, const Bounds& b) {
+  return p.fx() < b.xlo || p.fx() > b.xhi || p.fy() < b.ylo || p.fy() > b.yhi;
+}
+
+std::uint32_t next_in_ring(const SupportedRings& rings, std::uint32_t r, std::uint32_t k) {
+  return k + 1 < rings.starts[r + 1] ? k + 1 : rings.starts[r];
+}
+
+// Exact: is q (on no edge of the rings) inside the region they bound? Parity of the edges that
+// cross the ray from q to the west, half-open in y.
+bool inside_region(const RatPoint& q, const SupportedRings& rings, const std::vector<const RatPoint*>& lines) {
+  bool in = false;
+  for (std::uint32_t r = 0; r + 1 < rings.starts.size(); ++r) {
+    for (std::uint32_t k = rings.starts[r]; k < rings.starts[r + 1]; ++k) {
+      const SupportedVertex& s = rings.vertices[k];
+      const RatPoint& t = rings.vertices[next_in_ring(rings, r, k)].point;
+      const bool above_s = compare_y(s.point, q) == Sign::Positive, above_t = compare_y(t, q) == Sign::Positive;
+      if (above_s == above_t) continue;
+      if (s.point.fx() > q.fx() && t.fx() > q.fx() && compare_x(s.point, q) == Sign::Positive &&
+          compare_x(t, q) == Sign::Positive) {
+        continue;  // east of q
+      }
+      // The edge runs s -> t along its line: q is east of an upward edge when on its right.
+      const Sign side = orientation(*lines[s.line0], *lines[s.line1], q);
+      MSUM_CHECK(side != Sign::Zero);
+      if ((side == Sign::Negative) == above_t) in = !in;
+    }
+  }
+  return in;
+}
+
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) {
+    for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  }
+  std::uint32_t find(std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+
+// A direction from a vertex along one of its edges: the vector d1 - d0.
+struct Ray {
+  const RatPoint *d0, *d1;
+};
+
+class RegionUnion {
+ public:
+  RegionUnion(const SupportedRings& a, const SupportedRings& b, const std::vector<const RatPoint*>& lines)
+      : parts_{&a, &b}, lines_(lines) {}
+
+  std::optional<SupportedRings> run(CutSize* cut) {
+    bounds_[0] = bounds_of(*parts_[0]);
+    bounds_[1] = bounds_of(*parts_[1]);
+    if (!bounds_[0].filterable || !bounds_[1].filterable) return std::nullopt;  // boxes unreliable
+    cut_window();
+    if (cut) *cut = {split_.vertices.size(), split_.edges.size()};
+    index_vertices();
+    for (std::uint32_t side = 0; side < 2; ++side) classify(side);
+    collect_kept_edges();
+    collect_runs();
+    return chain();
+  }
+
+ private:
+  const SupportedRings* parts_[2];
+  const std::vector<const RatPoint*>& lines_;
+  Bounds bounds_[2];
+  std::vector<std::uint32_t> pool_index_[2];  // per ring vertex: its pool point, or kNone
+  std::vector<char> window_[2];               // per ring vertex: its outgoing edge is cut
+  std::vector<detail::IndexedSegment> segments_;
+  detail::SplitResult split_;
+  std::vector<std::uint32_t> incident_first_, incident_;  // edges at each vertex (CSR)
+  std::vector<char> on_[2];                               // vertex lies on boundary `side`
+  std::vector<char> inside_;                              // single-side edge lies inside the other region
+
+  // An element of the output: a kept cut edge, or a run of window-free ring edges.
+  struct Element {
+    std::uint32_t from, to;  // vertices of the split
+    std::uint32_t side = 0, first = kNone, end = kNone;  // run: ring vertices first .. end (cyclic)
+    std::uint32_t ring = 0;
+    std::uint32_t line0 = 0, line1 = 0;  // kept edge: its line, in its direction
+  };
+  std::vector<Element> elements_;
+  std::vector<std::uint32_t> untouched_[2];  // rings with no window edge, copied as they are
+
+  std::uint32_t direction(std::uint32_t e, std::uint32_t side) const {
+    const std::uint32_t* c = &split_.counts[(e * 2 + side) * 2];
+    MSUM_CHECK(c[0] + c[1] <= 1);  // a boundary has no overlapping edges
+    return c[0] ? 1 : c[1] ? 2 : 0;  // 0: not on this side; 1: u -> v; 2: v -> u
+  }
+
+  void cut_window() {
+    std::vector<RatPoint> pool;
+    for (std::uint32_t side = 0; side < 2; ++side) {
+      const SupportedRings& rings = *parts_[side];
+      const Bounds& other = bounds_[1 - side];
+      window_[side].assign(rings.vertices.size(), 0);
+      pool_index_[side].assign(rings.vertices.size(), kNone);
+      for (std::uint32_t r = 0; r + 1 < rings.starts.size(); ++r) {
+        for (std::uint32_t k = rings.starts[r]; k < rings.starts[r + 1]; ++k) {
+          const std::uint32_t n = next_in_ring(rings, r, k);
+          if (!may_meet(rings.vertices[k].point, rings.vertices[n].point, other)) continue;
+          window_[side][k] = 1;
+          for (std::uint32_t v : {k, n}) {
+            if (pool_index_[side][v] != kNone) continue;
+            pool_index_[side][v] = static_cast<std::uint32_t>(pool.size());
+            pool.push_back(rings.vertices[v].point);
+          }
+          const SupportedVertex& s = rings.vertices[k];
+          segments_.push_back({pool_index_[side][k], pool_index_[side][n], 1, side, s.line0, s.line1, side});
+        }
+      }
+    }
+    split_ = detail::split_segments(std::move(pool), segments_, PlanarMapOptions{2, false}, &lines_, true);
+  }
+
+  void index_vertices() {
+    const std::size_t nv = split_.vertices.size();
+    incident_first_.assign(nv + 1, 0);
+    for (const detail::SplitEdge& e : split_.edges) {
+      ++incident_first_[e.u + 1];
+      ++incident_first_[e.v + 1];
+    }
+    for (std::size_t v = 0; v < nv; ++v) incident_first_[v + 1] += incident_first_[v];
+    incident_.resize(incident_first_[nv]);
+    std::vector<std::uint32_t> fill(incident_first_.begin(), incident_first_.end() - 1);
+    for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
+      incident_[fill[split_.edges[e].u]++] = e;
+      incident_[fill[split_.edges[e].v]++] = e;
+    }
+    for (std::uint32_t side = 0; side < 2; ++side) {
+      on_[side].assign(nv, 0);
+      for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
+        if (direction(e, side) == 0) continue;
+        on_[side][split_.edges[e].u] = 1;
+        on_[side][split_.edges[e].v] = 1;
+      }
+    }
+    inside_.assign(split_.edges.size(), 0);
+  }
+
+  // The ray from vertex w along edge e, from the edge's supporting line.
+  Ray ray(std::uint32_t w, std::uint32_t e) const {
+    const detail::SplitEdge& edge = split_.edges[e];
+    const detail::IndexedSegment& s = segments_[edge.support];
+    const bool line_forward = direction(e, s.label) == 1;  // the line runs u -> v
+    const RatPoint *l0 = lines_[s.line0], *l1 = lines_[s.line1];
+    return (w == edge.u) == line_forward ? Ray{l0, l1} : Ray{l1, l0};
+  }
+
+  // Wedge test at w (a vertex on boundary `other`): does edge e leave w into the other region?
+  bool enters(std::uint32_t w, std::uint32_t e, std::uint32_t other) const {
+    const Ray r = ray(w, e);
+    std::uint32_t below = kNone, highest = kNone;  // by angle from (1, 0): the largest under r's, the largest
+    Ray below_ray{}, highest_ray{};
+    for (std::uint32_t i = incident_first_[w]; i < incident_first_[w + 1]; ++i) {
+      const std::uint32_t f = incident_[i];
+      if (direction(f, other) == 0) continue;
+      const Ray g = ray(w, f);
+      if (highest == kNone || compare_direction(*g.d0, *g.d1, *highest_ray.d0, *highest_ray.d1) == Sign::Positive) {
+        highest = f;
+        highest_ray = g;
+      }
+      if (compare_direction(*g.d0, *g.d1, *r.d0, *r.d1) == Sign::Negative &&
+          (below == kNone || compare_direction(*g.d0, *g.d1, *below_ray.d0, *below_ray.d1) == Sign::Positive)) {
+        below = f;
+        below_ray = g;
+      }
+    }
+    MSUM_CHECK(highest != kNone);
+    const std::uint32_t f = below != kNone ? below : highest;  // the first one clockwise from r
+    const bool leaves = (direction(f, other) == 1) == (split_.edges[f].u == w);
+    return leaves;
+  }
+
+  // inside_[e] for the edges of `side` alone: do they lie inside the other region?
+  void classify(std::uint32_t side) {
+    const std::uint32_t other = 1 - side;
+    const std::vector<char>& on_other = on_[other];
+    const std::size_t nv = split_.vertices.size();
+    UnionFind groups(nv);
+    auto alone = [&](std::uint32_t e) { return direction(e, side) != 0 && direction(e, other) == 0; };
+    for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
+      const detail::SplitEdge& edge = split_.edges[e];
+      if (alone(e) && !on_other[edge.u] && !on_other[edge.v]) groups.unite(edge.u, edge.v);
+    }
+    std::vector<std::int8_t> status(nv, -1);  // per group root: -1 unknown, 0 outside, 1 inside
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      if (on_[side][v] && !on_other[v] && outside(split_.vertices[v], bounds_[other])) status[groups.find(v)] = 0;
+    }
+    for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
+      if (!alone(e)) continue;
+      const detail::SplitEdge& edge = split_.edges[e];
+      if (on_other[edge.u] == on_other[edge.v]) continue;
+      const std::uint32_t w = on_other[edge.u] ? edge.u : edge.v, o = w == edge.u ? edge.v : edge.u;
+      std::int8_t& s = status[groups.find(o)];
+      if (s < 0) s = enters(w, e, other) ? 1 : 0;
+    }
+    for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
+      if (!alone(e)) continue;
+      const detail::SplitEdge& edge = split_.edges[e];
+      if (on_other[edge.u] && on_other[edge.v]) {
+        inside_[e] = enters(edge.u, e, other);
+        continue;
+      }
+      const std::uint32_t o = on_other[edge.u] ? edge.v : edge.u;
+      std::int8_t& s = status[groups.find(o)];
+      if (s < 0) s = inside_region(split_.vertices[o], *parts_[other], lines_) ? 1 : 0;
+      inside_[e] = s == 1;
+    }
+  }
+
+  void collect_kept_edges() {
+    for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
+      const std::uint32_t d0 = direction(e, 0), d1 = direction(e, 1);
+      std::uint32_t d = 0;
+      if (d0 && d1) {
+        d = d0 == d1 ? d0 : 0;  // shared: once when both run the same way, else both sides covered
+      } else {
+        d = inside_[e] ? 0 : d0 | d1;
+      }
+      if (d == 0) continue;
+      const detail::SplitEdge& edge = split_.edges[e];
+      const detail::IndexedSegment& s = segments_[edge.support];  // runs the kept way
+      Element el{d == 1 ? edge.u : edge.v, d == 1 ? edge.v : edge.u};
+      el.line0 = s.line0;
+      el.line1 = s.line1;
+      elements_.push_back(el);
+    }
+  }
+
+  // Runs of window-free edges between window edges, and the rings that have no window edge.
+  void collect_runs() {
+    for (std::uint32_t side = 0; side < 2; ++side) {
+      const SupportedRings& rings = *parts_[side];
+      const std::vector<char>& win = window_[side];
+      for (std::uint32_t r = 0; r + 1 < rings.starts.size(); ++r) {
+        const std::uint32_t first = rings.starts[r], end = rings.starts[r + 1];
+        if (std::none_of(win.begin() + first, win.begin() + end, [](char c) { return c != 0; })) {
+          untouched_[side].push_back(r);
+          continue;
+        }
+        for (std::uint32_t k = first; k < end; ++k) {
+          const std::uint32_t prev = k == first ? end - 1 : k - 1;
+          if (win[k] || !win[prev]) continue;  // a run starts after a window edge
+          std::uint32_t j = k;
+          while (!win[j]) j = next_in_ring(rings, r, j);
+          Element el{split_.pool_vertex[pool_index_[side][k]], split_.pool_vertex[pool_index_[side][j]]};
+          el.side = side;
+          el.first = k;
+          el.end = j;
+          el.ring = r;
+          elements_.push_back(el);
+        }
+      }
+    }
+  }
+
+  // Are kept edges `in` then `out` collinear across their common vertex?
+  bool straight(const Element& in, const Element& out) const {
+    if (in.first != kNone || out.first != kNone) return false;
+    if (in.line0 == out.line0 && in.line1 == out.line1) return true;  // pieces of one edge
+    return cross_sign(*lines_[in.line0], *lines_[in.line1], *lines_[out.line0], *lines_[out.line1]) == Sign::Zero;
+  }
+
+  SupportedRings chain() {
+    SupportedRings out;
+    const std::size_t nv = split_.vertices.size();
+    std::vector<std::uint32_t> out_first(nv + 1, 0), out_list(elements_.size());
+    for (const Element& el : elements_) ++out_first[el.from + 1];
+    for (std::size_t v = 0; v < nv; ++v) out_first[v + 1] += out_first[v];
+    {
+      std::vector<std::uint32_t> fill(out_first.begin(), out_first.end() - 1);
+      for (std::uint32_t i = 0; i < elements_.size(); ++i) out_list[fill[elements_[i].from]++] = i;
+    }
+    std::vector<std::uint32_t> cursor(out_first.begin(), out_first.end() - 1);  // next unused element
+    std::vector<char> used(elements_.size(), 0);
+    std::vector<std::uint32_t> ring;
+    for (std::uint32_t start = 0; start < elements_.size(); ++start) {
+      if (used[start]) continue;
+      ring.clear();
+      std::uint32_t cur = start;
+      for (;;) {
+        used[cur] = 1;
+        ring.push_back(cur);
+        const std::uint32_t w = elements_[cur].to;
+        while (cursor[w] < out_first[w + 1] && used[out_list[cursor[w]]]) ++cursor[w];
+        if (cursor[w] == out_first[w + 1]) break;
+        cur = out_list[cursor[w]];
+      }
+      MSUM_CHECK(elements_[ring.back()].to == elements_[start].from);  // kept edges balance at every vertex
+      emit_ring(ring, out_first, out);
+    }
+    for (std::uint32_t side = 0; side < 2; ++side) {
+      const SupportedRings& rings = *parts_[side];
+      for (std::uint32_t r : untouched_[side]) {
+        out.vertices.insert(out.vertices.end(), rings.vertices.begin() + rings.starts[r],
+                            rings.vertices.begin() + rings.starts[r + 1]);
+        out.starts.push_back(static_cast<std::uint32_t>(out.vertices.size()));
+        out.groups.push_back(0);
+      }
+    }
+    return out;
+  }
+
+  void emit_ring(const std::vector<std::uint32_t>& ring, const std::vector<std::uint32_t>& out_first,
+                 SupportedRings& out) const {
+    const std::size_t n = ring.size();
+    // Is the start vertex of ring[k] a straight joint (one kept edge leaves it, collinear)?
+    auto joint = [&](std::size_t k) {
+      const Element& el = elements_[ring[k]];
+      return out_first[el.from + 1] - out_first[el.from] == 1 && straight(elements_[ring[(k + n - 1) % n]], el);
+    };
+    std::size_t start = 0;
+    while (start < n && joint(start)) ++start;
+    MSUM_CHECK(start < n);
+    const std::size_t before = out.vertices.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = (start + i) % n;
+      const Element& el = elements_[ring[k]];
+      if (el.first != kNone) {
+        const SupportedRings& rings = *parts_[el.side];
+        std::uint32_t j = el.first;
+        do {
+          out.vertices.push_back(rings.vertices[j]);
+          j = next_in_ring(rings, el.ring, j);
+        } while (j != el.end);
+      } else if (!joint(k)) {
+        out.vertices.push_back({split_.vertices[el.from], el.line0, el.line1});
+      }
+    }
+    MSUM_CHECK(out.vertices.size() - before >= 3);
+    out.starts.push_back(static_cast<std::uint32_t>(out.vertices.size()));
+    out.groups.push_back(0);
+  }
+};
+
+}  // namespace
+
+std::optional<SupportedRings> unite_regions(const SupportedRings& a, const SupportedRings& b,
+                                            const std::vector<const RatPoint*>& line_points, CutSize* cut) {
+  return RegionUnion(a, b, line_points).run(cut);
+}
+
+}  // namespace msum

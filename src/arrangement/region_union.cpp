@@ -7,9 +7,11 @@
 // outside the other region, plus the edges the two share running the same way; shared edges
 // running opposite ways separate two covered sides and go.
 //
-//  1. Window: an edge of A whose box misses B's box lies outside B and is kept as it is (and the
-//     same for B). Only the other edges ("window edges") are cut at their mutual crossings
-//     (split_segments, pairs of A and B only), so a merge costs about its window, not its size.
+//  1. Cut: an edge of A whose box meets the box of no edge of B touches B nowhere, so it lies
+//     wholly inside B or wholly outside. Only the others (found by a sweep over the boxes of
+//     the edges near the other region's box) are cut at their mutual crossings (split_segments,
+//     pairs of A and B only), so a merge costs about the part where the boundaries meet, not
+//     its size.
 //  2. Classify every cut edge of one boundary alone against the other region:
 //     - at a vertex on the other boundary, by the wedge test: the edge runs inside B exactly when
 //       the first edge of B clockwise from it around that vertex leaves the vertex (B's interior
@@ -18,11 +20,14 @@
 //     - elsewhere the edge and its neighbours along A share one status up to the next vertex on B
 //       (a union-find over the vertices off B); a group takes it from a vertex outside B's box,
 //       from a wedge test at one of its ends on B, or else from one exact ray-parity test against
-//       all of B's edges (a ring of A that B's edges do not touch).
-//  3. Chain the kept edges and the untouched runs of window-free edges into closed rings, joining
-//     collinear pieces across vertices that no other kept edge touches.
-// Every test is an exact predicate. Cost: the window's split (O((w + I) log w) for w window
-// edges and I crossings) plus linear work, and one O(|B|) parity test per untouched group.
+//       all of B's edges.
+//     A run of uncut edges has the status of the vertex where it starts; a ring with no cut edge
+//     is outside when no edge meets B's box, else by one parity test.
+//  3. Chain the kept edges and the kept runs into closed rings, joining collinear pieces across
+//     vertices that no other kept edge touches.
+// Every test is an exact predicate. Cost: sorting the boxes near the other region, the split of
+// the c edges cut (O((c + I) log c) with I crossings), linear work, and one O(|B|) parity test
+// per group that touches B nowhere.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -60,6 +65,10 @@ Bounds bounds_of(const SupportedRings& rings) {
   b.yhi += my;
   return b;
 }
+
+// A bound below / above a coordinate past its approximation error (2^-51 relative; 2^-49 leaves room).
+double down(double v) { return v - std::fabs(v) * 0x1p-49 - 0x1p-1000; }
+double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 
 // Could segment pq meet the box? (Its own box, widened by its approximation error.)
 bool may_meet(const RatPoint& p, const RatPoint& q, const Bounds& b) {
@@ -128,7 +137,7 @@ class RegionUnion {
     bounds_[0] = bounds_of(*parts_[0]);
     bounds_[1] = bounds_of(*parts_[1]);
     if (!bounds_[0].filterable || !bounds_[1].filterable) return std::nullopt;  // boxes unreliable
-    cut_window();
+    cut_near_edges();
     if (cut) *cut = {split_.vertices.size(), split_.edges.size()};
     index_vertices();
     for (std::uint32_t side = 0; side < 2; ++side) classify(side);
@@ -142,14 +151,15 @@ class RegionUnion {
   const std::vector<const RatPoint*>& lines_;
   Bounds bounds_[2];
   std::vector<std::uint32_t> pool_index_[2];  // per ring vertex: its pool point, or kNone
-  std::vector<char> window_[2];               // per ring vertex: its outgoing edge is cut
+  std::vector<char> cut_[2];                  // per ring vertex: its outgoing edge is cut
   std::vector<detail::IndexedSegment> segments_;
   detail::SplitResult split_;
   std::vector<std::uint32_t> incident_first_, incident_;  // edges at each vertex (CSR)
   std::vector<char> on_[2];                               // vertex lies on boundary `side`
   std::vector<char> inside_;                              // single-side edge lies inside the other region
+  std::vector<std::int8_t> vertex_inside_[2];  // vertex of `side` off the other boundary: inside it?
 
-  // An element of the output: a kept cut edge, or a run of window-free ring edges.
+  // An element of the output: a kept cut edge, or a kept run of uncut ring edges.
   struct Element {
     std::uint32_t from, to;  // vertices of the split
     std::uint32_t side = 0, first = kNone, end = kNone;  // run: ring vertices first .. end (cyclic)
@@ -157,7 +167,7 @@ class RegionUnion {
     std::uint32_t line0 = 0, line1 = 0;  // kept edge: its line, in its direction
   };
   std::vector<Element> elements_;
-  std::vector<std::uint32_t> untouched_[2];  // rings with no window edge, copied as they are
+  std::vector<std::uint32_t> untouched_[2];  // rings with no cut edge outside the other region, copied
 
   std::uint32_t direction(std::uint32_t e, std::uint32_t side) const {
     const std::uint32_t* c = &split_.counts[(e * 2 + side) * 2];
@@ -165,18 +175,45 @@ class RegionUnion {
     return c[0] ? 1 : c[1] ? 2 : 0;  // 0: not on this side; 1: u -> v; 2: v -> u
   }
 
-  void cut_window() {
-    std::vector<RatPoint> pool;
+  // Marks the edges to cut: those whose box meets the box of an edge of the other side (a
+  // sweep over the edges that meet the other region's box), then cuts them.
+  void cut_near_edges() {
+    struct EdgeBox {
+      double xlo, xhi, ylo, yhi;
+      std::uint32_t side, k;
+    };
+    std::vector<EdgeBox> boxes;
     for (std::uint32_t side = 0; side < 2; ++side) {
       const SupportedRings& rings = *parts_[side];
       const Bounds& other = bounds_[1 - side];
-      window_[side].assign(rings.vertices.size(), 0);
+      cut_[side].assign(rings.vertices.size(), 0);
+      for (std::uint32_t r = 0; r + 1 < rings.starts.size(); ++r) {
+        for (std::uint32_t k = rings.starts[r]; k < rings.starts[r + 1]; ++k) {
+          const RatPoint &p = rings.vertices[k].point, &q = rings.vertices[next_in_ring(rings, r, k)].point;
+          if (!may_meet(p, q, other)) continue;
+          boxes.push_back({down(std::min(p.fx(), q.fx())), up(std::max(p.fx(), q.fx())), down(std::min(p.fy(), q.fy())),
+                           up(std::max(p.fy(), q.fy())), side, k});
+        }
+      }
+    }
+    std::sort(boxes.begin(), boxes.end(), [](const EdgeBox& a, const EdgeBox& b) { return a.xlo < b.xlo; });
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const EdgeBox& e = boxes[i];
+      for (std::size_t j = i + 1; j < boxes.size() && boxes[j].xlo <= e.xhi; ++j) {
+        const EdgeBox& f = boxes[j];
+        if (f.side == e.side || f.ylo > e.yhi || f.yhi < e.ylo) continue;
+        cut_[e.side][e.k] = 1;
+        cut_[f.side][f.k] = 1;
+      }
+    }
+    std::vector<RatPoint> pool;
+    for (std::uint32_t side = 0; side < 2; ++side) {
+      const SupportedRings& rings = *parts_[side];
       pool_index_[side].assign(rings.vertices.size(), kNone);
       for (std::uint32_t r = 0; r + 1 < rings.starts.size(); ++r) {
         for (std::uint32_t k = rings.starts[r]; k < rings.starts[r + 1]; ++k) {
+          if (!cut_[side][k]) continue;
           const std::uint32_t n = next_in_ring(rings, r, k);
-          if (!may_meet(rings.vertices[k].point, rings.vertices[n].point, other)) continue;
-          window_[side][k] = 1;
           for (std::uint32_t v : {k, n}) {
             if (pool_index_[side][v] != kNone) continue;
             pool_index_[side][v] = static_cast<std::uint32_t>(pool.size());
@@ -284,6 +321,10 @@ class RegionUnion {
       if (s < 0) s = inside_region(split_.vertices[o], *parts_[other], lines_) ? 1 : 0;
       inside_[e] = s == 1;
     }
+    vertex_inside_[side].assign(nv, -1);
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      if (on_[side][v] && !on_other[v]) vertex_inside_[side][v] = status[groups.find(v)];
+    }
   }
 
   void collect_kept_edges() {
@@ -305,23 +346,31 @@ class RegionUnion {
     }
   }
 
-  // Runs of window-free edges between window edges, and the rings that have no window edge.
+  // Runs of uncut edges between cut edges, kept when outside the other region: a run touches
+  // the other boundary nowhere (its boxes meet none of the other's edges), so it lies on one
+  // side, that of the vertex where it starts (off the other boundary for the same reason).
+  // Rings with no cut edge are kept when outside: certainly so when no edge meets the other
+  // region's box, else by one exact parity test.
   void collect_runs() {
     for (std::uint32_t side = 0; side < 2; ++side) {
       const SupportedRings& rings = *parts_[side];
-      const std::vector<char>& win = window_[side];
+      const std::vector<char>& cut = cut_[side];
       for (std::uint32_t r = 0; r + 1 < rings.starts.size(); ++r) {
         const std::uint32_t first = rings.starts[r], end = rings.starts[r + 1];
-        if (std::none_of(win.begin() + first, win.begin() + end, [](char c) { return c != 0; })) {
-          untouched_[side].push_back(r);
+        if (std::none_of(cut.begin() + first, cut.begin() + end, [](char c) { return c != 0; })) {
+          if (!ring_inside_other(side, r)) untouched_[side].push_back(r);
           continue;
         }
         for (std::uint32_t k = first; k < end; ++k) {
           const std::uint32_t prev = k == first ? end - 1 : k - 1;
-          if (win[k] || !win[prev]) continue;  // a run starts after a window edge
+          if (cut[k] || !cut[prev]) continue;  // a run starts after a cut edge
+          const std::uint32_t from = split_.pool_vertex[pool_index_[side][k]];
+          const std::int8_t inside = vertex_inside_[side][from];
+          MSUM_CHECK(inside >= 0);
+          if (inside) continue;
           std::uint32_t j = k;
-          while (!win[j]) j = next_in_ring(rings, r, j);
-          Element el{split_.pool_vertex[pool_index_[side][k]], split_.pool_vertex[pool_index_[side][j]]};
+          while (!cut[j]) j = next_in_ring(rings, r, j);
+          Element el{from, split_.pool_vertex[pool_index_[side][j]]};
           el.side = side;
           el.first = k;
           el.end = j;
@@ -330,6 +379,17 @@ class RegionUnion {
         }
       }
     }
+  }
+
+  // A ring of `side` none of whose edges is cut lies inside the other region or outside it.
+  bool ring_inside_other(std::uint32_t side, std::uint32_t r) const {
+    const SupportedRings& rings = *parts_[side];
+    const Bounds& other = bounds_[1 - side];
+    bool meets_box = false;
+    for (std::uint32_t k = rings.starts[r]; k < rings.starts[r + 1] && !meets_box; ++k) {
+      meets_box = may_meet(rings.vertices[k].point, rings.vertices[next_in_ring(rings, r, k)].point, other);
+    }
+    return meets_box && inside_region(rings.vertices[rings.starts[r]].point, *parts_[1 - side], lines_);
   }
 
   // Are kept edges `in` then `out` collinear across their common vertex?

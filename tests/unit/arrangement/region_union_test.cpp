@@ -202,17 +202,17 @@ TEST(RegionUnion, RandomFoldsMatchOneMap) {
   }
 }
 
-TEST(RegionUnion, ReportsTheCutWindow) {
+TEST(RegionUnion, CutsOnlyEdgesNearTheOther) {
   Regions regions(64);
   const SupportedRings a = regions.region({rect(0, 0, 4, 4), rect(100, 0, 104, 4)});
   const SupportedRings b = regions.region({rect(2, 2, 6, 6)});
   CutSize cut;
   ASSERT_TRUE(unite_regions(a, b, regions.lines, &cut).has_value());
-  // Cut: only the edges whose boxes meet the other region's box: the near square's right and
-  // top edges, and b's bottom, left and right edges (7 vertices), crossing twice; each
-  // crossing splits two edges. The far square and the edges off the other box are not cut.
-  EXPECT_EQ(cut.vertices, 9u);
-  EXPECT_EQ(cut.edges, 9u);
+  // Cut: only edges whose boxes meet the box of an edge of the other: the near square's right
+  // and top edges, b's bottom and left edges (6 points), crossing twice, each crossing splitting
+  // two edges. The far square, and b's right edge (x = 6, meeting no box of a), are not cut.
+  EXPECT_EQ(cut.vertices, 8u);
+  EXPECT_EQ(cut.edges, 8u);
 }
 
 }  // namespace

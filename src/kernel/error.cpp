@@ -6,7 +6,7 @@
 namespace msum {
 
 namespace {
-constexpr detail::NameTable<ErrorCode, 13> kCodes{{{
+constexpr detail::NameTable<ErrorCode, 14> kCodes{{{
     {ErrorCode::Syntax, "syntax"},
     {ErrorCode::EmptyRing, "empty-ring"},
     {ErrorCode::TooFewVertices, "too-few-vertices"},
@@ -20,6 +20,7 @@ constexpr detail::NameTable<ErrorCode, 13> kCodes{{{
     {ErrorCode::Inexact, "inexact"},
     {ErrorCode::Unsupported, "unsupported"},
     {ErrorCode::Io, "io"},
+    {ErrorCode::ResourceLimit, "resource-limit"},
 }}};
 }  // namespace
 

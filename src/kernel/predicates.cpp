@@ -137,6 +137,7 @@ Sign filtered_compare(double fa, double fb, Exact exact) {
 }  // namespace
 
 Sign orientation(const Point& a, const Point& b, const Point& c) {
+  detail::budget_tick();  // not counted (no filter to report), but a check point of the grid loops
   // Inputs |c| < 2^32: differences < 2^33, products < 2^66, result < 2^67.
   i128 det = static_cast<i128>(b.x - a.x) * (c.y - a.y) - static_cast<i128>(b.y - a.y) * (c.x - a.x);
   return sign_of(det);

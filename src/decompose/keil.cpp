@@ -65,6 +65,8 @@
 #include <climits>
 #include <numeric>
 
+#include "kernel/budget_tick.hpp"
+
 namespace msum::decompose_detail {
 
 namespace keil {
@@ -200,7 +202,10 @@ class MinConvex {
   }
 
   std::vector<Diagonal> run() {
-    for (int id = 0; id < pairs_.count(); ++id) solve(id);
+    for (int id = 0; id < pairs_.count(); ++id) {
+      detail::budget_tick();
+      solve(id);
+    }
     return diagonals();
   }
 
@@ -231,15 +236,22 @@ class MinConvex {
   }
 
   // W of the link apex..x: its steps lie strictly inside any pair that asks, so they are solved.
+  // Iterative (a link can have as many steps as the ring has vertices): walk back to the apex or
+  // to the first memoised vertex, then fill the memos forward.
   int link_weight(int view, int apex, int x) {
     LinkData& data = links(view, apex);
-    int& memo = data.weight[static_cast<std::size_t>(x)];
-    if (memo < 0) {
-      const int prev = data.links.prev[static_cast<std::size_t>(x)];
-      memo = step_weight(views_[view], prev, x) + (prev == apex ? 0 : link_weight(view, apex, prev));
+    auto memo = [&](int v) -> int& { return data.weight[static_cast<std::size_t>(v)]; };
+    auto prev = [&](int v) { return data.links.prev[static_cast<std::size_t>(v)]; };
+    std::vector<int>& chain = chain_scratch_;
+    chain.clear();
+    for (int v = x; v != apex && memo(v) < 0; v = prev(v)) chain.push_back(v);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const int p = prev(*it);
+      memo(*it) = step_weight(views_[view], p, *it) + (p == apex ? 0 : memo(p));
     }
-    return memo;
+    return memo(x);
   }
+  std::vector<int> chain_scratch_;
 
   void solve(int id) {
     const int view = view_of(id);

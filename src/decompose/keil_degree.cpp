@@ -57,6 +57,8 @@
 #include <map>
 #include <unordered_map>
 
+#include "kernel/budget_tick.hpp"
+
 #include "decompose/keil.hpp"
 
 namespace msum::decompose_detail {
@@ -179,7 +181,10 @@ class MinDegreeSquares {
   }
 
   std::vector<Diagonal> run() {
-    for (int id = 0; id < pairs_.root(); ++id) solve(id);
+    for (int id = 0; id < pairs_.root(); ++id) {
+      detail::budget_tick();
+      solve(id);
+    }
     const std::vector<Candidate> root = candidates(pairs_.root());
     MSUM_CHECK(!root.empty());  // the decomposition behind the bound, or a better one, is there
     const Candidate* best = nullptr;
@@ -253,13 +258,22 @@ class MinDegreeSquares {
     return out;
   }
 
-  // The front of the link apex..x (links of the apex in view k).
+  // The front of the link apex..x (links of the apex in view k): the front of apex..s_1 (one
+  // step), then joined with each next step up to x. Iterative, since a link can have as many
+  // steps as the ring has vertices.
   std::vector<Path> link(int k, int apex, int x) {
     const RingView& v = views_[k];
     const Links& l = links(k, apex);
-    const int before = l.prev[static_cast<std::size_t>(x)];
-    if (before == apex) return step(v, apex, x);
-    return straight(v, apex, x, link(k, apex, before), step(v, before, x));
+    auto before = [&](int y) { return l.prev[static_cast<std::size_t>(y)]; };
+    std::vector<int> chain;  // x, prev(x), ..., s_1 (whose prev is the apex)
+    for (int y = x; y != apex; y = before(y)) chain.push_back(y);
+    MSUM_CHECK(!chain.empty());
+    std::vector<Path> front = step(v, apex, chain.back());
+    for (std::size_t i = chain.size() - 1; i-- > 0;) {
+      const int y = chain[i];
+      front = straight(v, apex, y, front, step(v, before(y), y));
+    }
+    return front;
   }
 
   const Links& links(int k, int apex) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "msum/budget.hpp"
 #include "msum/polygon.hpp"
 
 namespace msum {
@@ -42,10 +43,17 @@ struct BooleanResult {
   BooleanStats stats;
 };
 
+struct BooleanOptions {
+  /// Limits for this call (budget.hpp; null: the thread's active one, if any); a limit reached
+  /// throws LimitExceeded.
+  Budget* budget = nullptr;
+};
+
 /// op(A, B), exactly. Each member's outer ring counts +1 inside and each hole -1 (whatever their
 /// stored orientation), and a point is in A where the count is positive: overlapping or touching
 /// members are accepted, so any set of valid polygons with holes, a result included, is an input.
-BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op);
+BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op,
+                                const BooleanOptions& options = {});
 
 /// The closed box [lo.x, hi.x] x [lo.y, hi.y] minus A (regularised); lo < hi in both coordinates.
 RatPolygonSet complement_in_box(const RatPolygonSet& a, const RatPoint& lo, const RatPoint& hi);

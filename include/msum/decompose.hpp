@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "msum/budget.hpp"
 #include "msum/polygon.hpp"
 
 namespace msum {
@@ -53,6 +54,9 @@ bool is_vertex_only(DecompositionMethod method);
 struct DecompositionOptions {
   DecompositionMethod method = DecompositionMethod::AngleBisector;
   Point direction{0, 1};  ///< slab direction (any non-zero integer vector); vertical by default
+  /// Limits for this call (budget.hpp; null: the thread's active one, if any); a limit reached
+  /// throws LimitExceeded.
+  Budget* budget = nullptr;
 };
 
 /// Metrics of a decomposition. The decomposition graph has the input vertices and the Steiner

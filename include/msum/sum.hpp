@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "msum/budget.hpp"
 #include "msum/decompose.hpp"
 #include "msum/polygon.hpp"
 
@@ -49,6 +50,9 @@ struct SumOptions {
   /// Rational operands only: take the exact rational path even where a grid fits (tests compare
   /// the two paths; benchmarks time them).
   bool force_rational = false;
+  /// Limits for this call (budget.hpp): made the thread's active budget for the call's duration
+  /// (null: the active one, if any, still applies). A limit reached throws LimitExceeded.
+  Budget* budget = nullptr;
 };
 
 struct SumStats {

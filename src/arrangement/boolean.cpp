@@ -9,6 +9,8 @@
 // has no result face beside it, it is a degenerate part of the result (only intersections have
 // them: see boolean.hpp).
 #include <chrono>
+#include <optional>
+#include <string>
 
 #include "arrangement/split_segments.hpp"
 #include "kernel/name_table.hpp"
@@ -73,14 +75,22 @@ struct RingInput {
 
 }  // namespace
 
-BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op) {
+BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op,
+                                const BooleanOptions& call) {
   const auto t0 = std::chrono::steady_clock::now();
+  const BudgetScope limits(call.budget);
+  const std::string name = "computing A " + std::string(to_string(op)) + " B";
+  const Stage whole(name);
   RingInput input;
   input.add_set(a, 0);
   input.add_set(b, 1);
   const std::size_t input_segments = input.segments.size();
   const PlanarMapOptions options{2, /*drop_cancelled=*/true};
+  std::optional<Stage> stage;
+  stage.emplace("building the planar map");
   const PlanarMap map(detail::split_segments(std::move(input.pool), input.segments, options), options);
+  stage.reset();
+  stage.emplace("extracting the result");
 
   const std::size_t nf = map.faces().size();
   std::vector<char> in_a(nf), in_b(nf), in(nf);

@@ -43,6 +43,8 @@
 #include <limits>
 #include <numeric>
 
+#include "kernel/budget_tick.hpp"
+
 namespace msum::decompose_detail {
 
 namespace {
@@ -380,6 +382,7 @@ class LengthDp {
     const u32 k = k_min;  // the first vertex, for the single-start rules
     std::size_t next_start = 0;
     for (u32 l = k_min; l <= j_max; ++l) {
+      detail::budget_tick();
       gather_in_states(i, k_min, l);
       if (closing_edge_[l] != kNone && closes_at_i(i, k, l, rule)) close(i, l);
       if (next_start < starts.size() && to_[starts[next_start]] == l) {

@@ -139,6 +139,7 @@ std::string counted(std::size_t n, const char* one, const char* many) { return s
 
 Result<Decomposition> decompose(const PolygonWithHoles& polygon, const DecompositionOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const BudgetScope limits(options.budget);
   const bool convex = decompose_detail::takes_convex_shortcut(polygon);
   if (options.method == DecompositionMethod::None && !convex) {
     return make_error(ErrorCode::Unsupported,
@@ -167,8 +168,12 @@ Result<Decomposition> decompose(const PolygonWithHoles& polygon, const Decomposi
 
 Result<Decomposition> decompose(const PolygonSet& set, const DecompositionOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const BudgetScope limits(options.budget);
+  const std::string name = std::string(to_string(options.method)) + " decomposition";
+  Stage stage(name, "polygon");
   Decomposition total;
   for (std::size_t i = 0; i < set.polygons().size(); ++i) {
+    stage.at(i + 1, set.polygons().size());
     Result<Decomposition> part = decompose(set.polygons()[i], options);
     if (!part.ok()) {
       Error e = part.error();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/read_internal.hpp"
+#include "kernel/budget_tick.hpp"
 
 namespace msum::detail {
 
@@ -31,6 +32,7 @@ std::vector<Token> tokenize(std::string_view text) {
       ++i;
       continue;
     }
+    detail::budget_tick();
     std::size_t start = i;
     while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
     out.push_back({text.substr(start, i - start), line});

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/read_internal.hpp"
+#include "kernel/budget_tick.hpp"
 
 namespace msum {
 
@@ -60,7 +61,10 @@ Result<std::string> read_whole_file(const std::string& path) {
   // istream::read, unlike `<< rdbuf()`, sets badbit on the input stream when the read fails.
   std::string text;
   char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    detail::budget_tick();
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) {
     std::string why = errno != 0 ? lower_first(std::strerror(errno)) : "read error";
     return detail::read_error(path, "cannot read the file: " + why, -1, -1, -1, ErrorCode::Io);

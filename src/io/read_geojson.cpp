@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/read_internal.hpp"
+#include "kernel/budget_tick.hpp"
 
 namespace msum::detail {
 
@@ -79,6 +80,7 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
     return &top->members.back().second;
   }
   bool add(Node::Kind kind, std::string text) {
+    detail::budget_tick();  // may throw LimitExceeded through the parser, which unwinds cleanly
     Node* n = place();
     n->kind = kind;
     n->text = std::move(text);

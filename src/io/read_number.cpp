@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "io/read_internal.hpp"
+#include "kernel/budget_tick.hpp"
 
 namespace msum::detail {
 
@@ -30,6 +31,7 @@ std::string token_excerpt(std::string_view token) {
 }
 
 ExactNumber parse_exact_number(std::string_view s) {
+  detail::budget_tick();  // one per coordinate read: the readers' check point
   ExactNumber out;
   std::size_t digits_in_token = 0;
   for (char c : s) digits_in_token += std::isdigit(static_cast<unsigned char>(c)) ? 1 : 0;

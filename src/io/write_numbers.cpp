@@ -5,11 +5,13 @@
 #include <cstdint>
 #include <cstring>
 
+#include "kernel/budget_tick.hpp"
 #include "msum/io.hpp"
 
 namespace msum {
 
 std::string to_exact_string(const mpq_class& value) {
+  detail::budget_tick();  // one per coordinate written: the writers' check point
   mpq_class v(value);
   v.canonicalize();  // "14/4" -> "7/2", "4/1" -> "4"
   return v.get_str();
@@ -29,6 +31,7 @@ namespace {
 /// The double nearest to `v` (ties to even). mpq_get_d truncates toward zero, which would print
 /// 1/10 as 0.09999999999999999; the nearest double is the truncation or its neighbour away from 0.
 double nearest_double(const mpq_class& v) {
+  detail::budget_tick();
   double toward_zero = v.get_d();
   if (!std::isfinite(toward_zero)) return toward_zero;
   double away = std::nextafter(toward_zero, sgn(v) < 0 ? -HUGE_VAL : HUGE_VAL);

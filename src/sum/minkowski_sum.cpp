@@ -24,6 +24,9 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   SumStats& stats = result.stats;
   KernelCounters counters;
   const CounterScope counting(&counters);  // this call's predicates, on this thread
+  const BudgetScope limits(options.budget);
+  const Stage whole("computing P + Q");
+  std::optional<Stage> stage;
 
   auto t0 = std::chrono::steady_clock::now();
   const std::optional<PolygonSet> p_fill = detail::fill_covered_holes(p, q, &stats.holes_filled);
@@ -40,21 +43,29 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   const bool mixed_q = options.decomposition_q.method == DecompositionMethod::Mixed;
   Result<Decomposition> dp = Decomposition{}, dq = Decomposition{};
   if (mixed_p && mixed_q) {
+    stage.emplace("decomposing P and Q together (mixed)");
     Result<MixedDecomposition> both = decompose_mixed(p_filled, q_filled);
     if (!both) return naming(both.error(), "P");
     dp = std::move(both.value().p);
     dq = std::move(both.value().q);
   } else if (mixed_p) {
+    stage.emplace("decomposing Q");
     dq = decompose(q_filled, options.decomposition_q);
     if (!dq) return naming(dq.error(), "Q");
+    stage.reset();
+    stage.emplace("decomposing P (mixed, against Q)");
     dp = decompose_mixed_against(p_filled, q_filled, dq.value());
     if (!dp) return naming(dp.error(), "P");
   } else {
+    stage.emplace("decomposing P");
     dp = decompose(p_filled, options.decomposition_p);
     if (!dp) return naming(dp.error(), "P");
+    stage.reset();
+    stage.emplace(mixed_q ? "decomposing Q (mixed, against P)" : "decomposing Q");
     dq = mixed_q ? decompose_mixed_against(q_filled, p_filled, dp.value()) : decompose(q_filled, options.decomposition_q);
     if (!dq) return naming(dq.error(), "Q");
   }
+  stage.reset();
   stats.ms_decompose = detail::ms_since(t0);
   const std::vector<ConvexPiece>& pp = dp.value().pieces;
   const std::vector<ConvexPiece>& pq = dq.value().pieces;
@@ -70,6 +81,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     // the tight set is taken from the sums of the unfilled inputs.
     result.has_tight_set = true;
     t0 = std::chrono::steady_clock::now();
+    const Stage tight("computing the tight set");
     if (stats.holes_filled == 0) {
       result.tight = tight_set_of_convex(sums);
     } else {

@@ -2,6 +2,8 @@
 // The steps after decomposition shared by both paths: all convex sums, their union, the statistics.
 #include "sum/pipeline.hpp"
 
+#include <string>
+
 namespace msum::detail {
 
 std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq,
@@ -9,8 +11,12 @@ std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, con
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<ConvexPiece> sums;
   sums.reserve(pp.size() * pq.size());
+  Stage stage("summing convex pairs", "pair");
   for (const ConvexPiece& a : pp) {
-    for (const ConvexPiece& b : pq) sums.push_back(convex_sum(a, b));
+    for (const ConvexPiece& b : pq) {
+      stage.at(sums.size() + 1, pp.size() * pq.size());
+      sums.push_back(convex_sum(a, b));
+    }
   }
   if (stats) {
     stats->convex_sums = sums.size();
@@ -22,6 +28,8 @@ std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, con
 void unite_sums(const std::vector<ConvexPiece>& sums, const SumOptions& options, SumResult& result) {
   const auto t0 = std::chrono::steady_clock::now();
   SumStats& stats = result.stats;
+  const std::string name = "taking the union (" + std::string(to_string(options.union_method)) + ")";
+  const Stage stage(name);
   switch (options.union_method) {
     case UnionMethod::Arrangement:
       result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);

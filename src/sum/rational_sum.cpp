@@ -124,9 +124,11 @@ void map_back(SumResult& r, const GridFit& fit) {
   }
 }
 
-std::vector<ConvexPiece> slab_pieces(const RatPolygonSet& set) {
+std::vector<ConvexPiece> slab_pieces(const RatPolygonSet& set, const char* stage_name) {
+  Stage stage(stage_name, "polygon");
   std::vector<ConvexPiece> pieces;
   for (const RatPolygonWithHoles& poly : set) {
+    stage.at(static_cast<std::size_t>(&poly - set.data()) + 1, set.size());
     std::vector<ConvexPiece> more = decompose_detail::rational_slab(poly);
     pieces.insert(pieces.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
@@ -139,9 +141,12 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
   stats.path = SumPath::Rational;
   KernelCounters counters;
   const CounterScope counting(&counters);  // this call's predicates, on this thread
+  const BudgetScope limits(options.budget);
+  const Stage whole("computing P + Q (exact rational path)");
 
   auto t0 = std::chrono::steady_clock::now();
-  std::vector<ConvexPiece> pp = slab_pieces(p), pq = slab_pieces(q);
+  std::vector<ConvexPiece> pp = slab_pieces(p, "decomposing P (rational slab)");
+  std::vector<ConvexPiece> pq = slab_pieces(q, "decomposing Q (rational slab)");
   stats.ms_decompose = detail::ms_since(t0);
   stats.pieces_p = pp.size();
   stats.pieces_q = pq.size();
@@ -152,6 +157,7 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
   if (options.tight_set) {
     result.has_tight_set = true;
     t0 = std::chrono::steady_clock::now();
+    const Stage tight("computing the tight set");
     result.tight = tight_set_of_convex(sums);  // no hole was filled: the sums are the whole story
     stats.ms_tight = detail::ms_since(t0);
   }

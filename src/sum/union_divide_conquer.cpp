@@ -22,13 +22,19 @@ namespace {
 
 using detail::Boundary;
 
-// The largest arrangement built (by vertices) and how many were built.
+// The largest arrangement built (by vertices) and how many were built; also the progress
+// shown by a limit's message ("merge 12").
 struct MergeStats {
   detail::ArrangementSize largest;
   std::size_t merges = 0;
+  Stage* stage = nullptr;
+  std::size_t total = 0;  // merges to come when known (incremental), else 0
   void note(const detail::ArrangementSize& s) {
     if (s.vertices > largest.vertices) largest = s;
     ++merges;
+  }
+  void starting() {
+    if (stage) stage->at(merges + 1, total);
   }
 };
 
@@ -42,6 +48,7 @@ Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats
     return a;
   }
   detail::ArrangementSize size;
+  ms.starting();
   Boundary out = detail::merge_boundaries({&a, &b}, lines, &size, polygons);
   ms.note(size);
   return out;
@@ -59,6 +66,7 @@ Boundary unite(const std::vector<ConvexPiece>& pieces, const detail::SumLines& l
     std::vector<const Boundary*> parts;
     for (const Boundary& b : group) parts.push_back(&b);
     detail::ArrangementSize size;
+    ms.starting();
     Boundary out = detail::merge_boundaries(parts, lines, &size, polygons);
     ms.note(size);
     return out;
@@ -83,7 +91,9 @@ void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const M
 std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPiece>& pieces, SumStats* stats) {
   if (pieces.empty()) return {};
   const detail::SumLines lines(pieces);
+  Stage stage("merging boundaries", "merge");
   MergeStats ms;
+  ms.stage = &stage;
   std::vector<RatPolygonWithHoles> polygons;
   const Boundary boundary = unite(pieces, lines, 0, pieces.size(), ms, &polygons);
   fill_stats(stats, pieces, ms);
@@ -99,9 +109,11 @@ std::vector<RatPolygonWithHoles> union_incremental(const std::vector<ConvexPiece
   std::mt19937_64 rng(seed);
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
   const detail::SumLines lines(pieces);
+  Stage stage("adding pieces", "piece");
   MergeStats ms;
   Boundary current = detail::piece_boundary(lines, pieces, order[0]);
   for (std::size_t k = 1; k < order.size(); ++k) {
+    stage.at(k + 1, order.size());
     current = merge(std::move(current), detail::piece_boundary(lines, pieces, order[k]), lines, ms);
   }
   fill_stats(stats, pieces, ms);

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "limits.hpp"
 #include "method_options.hpp"
 #include "stopwatch.hpp"
 
@@ -18,6 +19,7 @@ namespace msum::cli {
 namespace {
 
 struct BenchArgs {
+  LimitOptions limits;
   std::string a, b;
   MethodOptions method;
   InputOptions input;
@@ -86,7 +88,9 @@ int run_boolean_bench(const BenchArgs& args) {
   const BooleanOperands operands = boolean_operands(in.mapping);
   std::vector<double> ms;
   std::optional<BooleanResult> last;
+  Stage timing("timing", "run");
   for (int i = 0; i < args.repeat; ++i) {
+    timing.at(static_cast<std::size_t>(i) + 1, static_cast<std::size_t>(args.repeat));
     Stopwatch clock;
     BooleanResult r = boolean_operation(operands.a, operands.b, *op);
     ms.push_back(clock.milliseconds());
@@ -137,7 +141,9 @@ int run_bench(const BenchArgs& args) {
   sum_options.force_rational = force_rational(args.input);
   std::vector<double> ms;
   std::optional<SumResult> last;
+  Stage timing("timing", "run");
   for (int i = 0; i < args.repeat; ++i) {
+    timing.at(static_cast<std::size_t>(i) + 1, static_cast<std::size_t>(args.repeat));
     Stopwatch clock;
     auto result = sum_inputs(in.mapping, sum_options);
     ms.push_back(clock.milliseconds());
@@ -167,7 +173,8 @@ Command add_bench_command(CLI::App& app) {
   cmd->add_option("--op", args->op, "Time the Boolean operation NAME (union, intersection, difference, xor) instead of the sum")
       ->type_name("NAME");
   add_input_options(*cmd, args->input);
-  return {cmd, [args] { return run_bench(*args); }};
+  add_limit_options(*cmd, args->limits);
+  return {cmd, [args] { return run_with_limits(args->limits, [&] { return run_bench(*args); }); }};
 }
 
 }  // namespace msum::cli

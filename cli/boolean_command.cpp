@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "limits.hpp"
 #include "output.hpp"
 #include "stopwatch.hpp"
 
@@ -15,6 +16,7 @@ namespace msum::cli {
 namespace {
 
 struct BooleanArgs {
+  LimitOptions limits;
   std::string a, b, op = "union";
   InputOptions input;
   std::string format, output;
@@ -58,6 +60,7 @@ int run_boolean(const BooleanArgs& args) {
   const double ms = clock.milliseconds();
   const RatPolygonSet& polygons = r.polygons;
   const PointsAndSegments& degenerate = r.degenerate;
+  const Stage writing("writing the output");
   if (int rc = write_output(args.output, render(format.value(), polygons, degenerate, in)); rc != kExitOk) return rc;
 
   const bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();
@@ -93,7 +96,8 @@ Command add_boolean_command(CLI::App& app) {
   args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
                                        "Print a human summary on stderr [default: only with -o]");
   add_input_options(*cmd, args->input);
-  return {cmd, [args] { return run_boolean(*args); }};
+  add_limit_options(*cmd, args->limits);
+  return {cmd, [args] { return run_with_limits(args->limits, [&] { return run_boolean(*args); }); }};
 }
 
 }  // namespace msum::cli

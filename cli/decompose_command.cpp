@@ -2,10 +2,12 @@
 // `msum decompose A --method NAME`: convex pieces of a polygon file, with the decomposition's metrics.
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "limits.hpp"
 #include "method_options.hpp"
 #include "output.hpp"
 
@@ -14,6 +16,7 @@ namespace msum::cli {
 namespace {
 
 struct DecomposeArgs {
+  LimitOptions limits;
   std::string a, with, method, direction, format, output;
   InputOptions input;
 };
@@ -79,6 +82,8 @@ int run_decompose(const DecomposeArgs& args) {
   if (args.input.snap) report_snapping(in);
 
   Result<Decomposition> decomposition = Decomposition{};
+  std::optional<Stage> stage;
+  stage.emplace("decomposing " + args.a);
   if (args.with.empty()) {
     decomposition = decompose(in.mapping.sets[0], options);
   } else {
@@ -95,6 +100,8 @@ int run_decompose(const DecomposeArgs& args) {
     if (e.file == "Q") e.file = in.parsed[1].file;
     return report(e);
   }
+  stage.reset();
+  const Stage writing("writing the output");
   const Decomposition& d = decomposition.value();
   auto pieces = input_units(in.mapping, 0)(d.pieces);
   if (int rc = write_output(args.output, render(format.value(), in, pieces, d.metrics)); rc != kExitOk) return rc;
@@ -127,7 +134,8 @@ Command add_decompose_command(CLI::App& app) {
       ->check(CLI::IsMember({"dat", "wkt", "geojson", "json", "svg"}));
   cmd->add_option("-o,--output", args->output, "Write the pieces to FILE instead of stdout")->type_name("FILE");
   add_input_options(*cmd, args->input);
-  return {cmd, [args] { return run_decompose(*args); }};
+  add_limit_options(*cmd, args->limits);
+  return {cmd, [args] { return run_with_limits(args->limits, [&] { return run_decompose(*args); }); }};
 }
 
 }  // namespace msum::cli

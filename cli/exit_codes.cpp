@@ -23,6 +23,8 @@ int exit_code_for(ErrorCode code) {
       return kExitOutOfRange;
     case ErrorCode::Unsupported:
       return kExitUsage;
+    case ErrorCode::ResourceLimit:
+      return kExitLimit;
     case ErrorCode::Io:
       return kExitNoInput;
   }

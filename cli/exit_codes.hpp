@@ -12,6 +12,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitUsage = 2;          ///< bad arguments, unknown names, unsupported method
 inline constexpr int kExitInvalidInput = 3;   ///< syntax error, invalid polygon
 inline constexpr int kExitOutOfRange = 4;     ///< coordinate outside the exact range, or inexact
+inline constexpr int kExitLimit = 5;          ///< --timeout or --max-memory was reached
 inline constexpr int kExitNoInput = 66;       ///< an input file cannot be opened or read (sysexits EX_NOINPUT)
 inline constexpr int kExitInternal = 70;      ///< a bug in msum
 

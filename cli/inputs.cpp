@@ -3,6 +3,9 @@
 #include "inputs.hpp"
 
 #include <iostream>
+#include <optional>
+
+#include "msum/budget.hpp"
 
 #include "stopwatch.hpp"
 
@@ -35,6 +38,7 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
   ParseOptions parse_options;
   parse_options.feature = o.feature;
   for (const std::string& spec : specs) {
+    const Stage reading("reading " + spec);
     auto parsed = parse_polygon_file(spec, parse_options);
     if (!parsed) return parsed.error();
     for (const std::string& note : parsed.value().notes) std::cerr << "msum: note: " << note << '\n';
@@ -47,7 +51,10 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
   options.grid.snap = o.snap;
   options.common_offset = load.common_offset;
   options.require_grid = load.require_grid;
+  std::optional<Stage> mapping_stage;
+  mapping_stage.emplace("mapping the inputs onto the grid and validating them");
   auto mapping = map_inputs(all, options);
+  mapping_stage.reset();
   if (!mapping) return mapping.error();
   in.mapping = std::move(mapping).value();
   if (in.mapping.path == SumPath::Rational) {

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "limits.hpp"
 #include "method_options.hpp"
 #include "output.hpp"
 #include "stopwatch.hpp"
@@ -17,6 +18,7 @@ namespace msum::cli {
 namespace {
 
 struct SumArgs {
+  LimitOptions limits;
   std::string a, b;
   MethodOptions method;
   InputOptions input;
@@ -79,6 +81,7 @@ int run_sum(const SumArgs& args) {
                  "--format json, wkt, geojson or svg include it\n";
   }
   Stopwatch write_clock;
+  const Stage writing("writing the output");
   const std::vector<RatPolygonWithHoles>& sum = r.polygons;
   if (int rc = write_output(args.output, render(format.value(), sum, r, in)); rc != kExitOk) return rc;
   if (!args.svg.empty())
@@ -129,7 +132,8 @@ Command add_sum_command(CLI::App& app) {
                 "[default: the nearest double and the digit count when longer than " +
                     std::to_string(kMaxSummaryAreaChars) + " characters]");
   add_input_options(*cmd, args->input);
-  return {cmd, [args] { return run_sum(*args); }};
+  add_limit_options(*cmd, args->limits);
+  return {cmd, [args] { return run_with_limits(args->limits, [&] { return run_sum(*args); }); }};
 }
 
 }  // namespace msum::cli

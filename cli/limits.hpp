@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: Apache-2.0
+// --timeout and --max-memory: every command runs under one library Budget (msum/budget.hpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace msum::cli {
+
+struct LimitOptions {
+  double timeout_seconds = 0;  ///< > 0 when given
+  double max_memory_mb = 0;    ///< > 0 when given; 1 MB = 2^20 bytes
+  CLI::Option* timeout_option = nullptr;
+  CLI::Option* memory_option = nullptr;
+};
+
+/// --timeout SECONDS and --max-memory MB.
+void add_limit_options(CLI::App& command, LimitOptions& options);
+
+/// Runs `command` under a Budget with the limits given (its clock starts here, so reading and
+/// writing count), installed for this thread. A limit reached exits 5 with the library's message
+/// ("msum: time limit of 0.001 s reached (0.0042 s elapsed) while reading a.dat"); so does
+/// std::bad_alloc, with the stage it unwound from. Without limits it just runs `command`.
+int run_with_limits(const LimitOptions& options, const std::function<int()>& command);
+
+}  // namespace msum::cli

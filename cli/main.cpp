@@ -33,7 +33,8 @@ int run(int argc, char** argv) {
   app.footer(
       "Run `msum COMMAND --help` for the options of a command.\n"
       "Exit status: 0 ok, 2 usage error, 3 invalid input, 4 input outside the exact range,\n"
-      "66 an input file cannot be opened or read, 70 internal error (a bug).");
+      "5 a limit reached (--timeout, --max-memory), 66 an input file cannot be opened or read,\n"
+      "70 internal error (a bug).");
   const Command commands[] = {add_sum_command(app), add_decompose_command(app), add_bench_command(app),
                               add_boolean_command(app)};
   if (unknown_command(argc, argv, std::begin(commands), std::end(commands))) return kExitUsage;

@@ -94,10 +94,14 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; "
       << count(st.convex_sums, "convex sum", "convex sums") << ", " << count(st.input_segments, "segment", "segments")
       << '\n';
-  out << "  arrangement  " << count(st.arrangement_vertices, "vertex", "vertices") << ", "
-      << count(st.arrangement_edges, "edge", "edges") << ", " << count(st.arrangement_faces, "face", "faces");
-  if (st.union_merges > 0) out << " (the largest of " << st.union_merges << " built by the union)";
-  out << '\n';
+  if (st.union_merges > 0) {
+    // The merging unions cut only where two partial unions meet, and build no faces.
+    out << "  merges       " << st.union_merges << "; the largest cut " << count(st.arrangement_vertices, "vertex", "vertices")
+        << ", " << count(st.arrangement_edges, "edge", "edges") << '\n';
+  } else {
+    out << "  arrangement  " << count(st.arrangement_vertices, "vertex", "vertices") << ", "
+        << count(st.arrangement_edges, "edge", "edges") << ", " << count(st.arrangement_faces, "face", "faces") << '\n';
+  }
   out << "  output       " << count(polygons.size(), "polygon", "polygons") << ", "
       << count(output_vertices(polygons), "vertex", "vertices") << ", "
       << count(output_holes(polygons), "hole", "holes") << '\n';

@@ -113,7 +113,8 @@ bool inside_region(const RatPoint& q, const SupportedRings& rings, const std::ve
 
 struct UnionFind {
   std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) {
+  void reset(std::size_t n) {
+    parent.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
   }
   std::uint32_t find(std::uint32_t i) {
@@ -128,12 +129,20 @@ struct Ray {
   const RatPoint *d0, *d1;
 };
 
+// One merge. An object is reused from merge to merge on its thread (unite_regions), so that its
+// arrays keep their storage: most merges of a union are small, and allocation was a tenth of
+// their cost.
 class RegionUnion {
  public:
-  RegionUnion(const SupportedRings& a, const SupportedRings& b, const std::vector<const RatPoint*>& lines)
-      : parts_{&a, &b}, lines_(lines) {}
-
-  std::optional<SupportedRings> run(CutSize* cut) {
+  std::optional<SupportedRings> run(const SupportedRings& a, const SupportedRings& b,
+                                    const std::vector<const RatPoint*>& lines, CutSize* cut) {
+    parts_[0] = &a;
+    parts_[1] = &b;
+    lines_ = &lines;
+    segments_.clear();
+    elements_.clear();
+    untouched_[0].clear();
+    untouched_[1].clear();
     bounds_[0] = bounds_of(*parts_[0]);
     bounds_[1] = bounds_of(*parts_[1]);
     if (!bounds_[0].filterable || !bounds_[1].filterable) return std::nullopt;  // boxes unreliable
@@ -146,9 +155,15 @@ class RegionUnion {
     return chain();
   }
 
+  // The arrays' storage is kept only up to this many elements (the largest merges release it).
+  void release_if_large() {
+    constexpr std::size_t kKeep = std::size_t{1} << 16;
+    if (segments_.capacity() > kKeep || incident_.capacity() > kKeep || boxes_.capacity() > kKeep) *this = RegionUnion();
+  }
+
  private:
-  const SupportedRings* parts_[2];
-  const std::vector<const RatPoint*>& lines_;
+  const SupportedRings* parts_[2] = {nullptr, nullptr};
+  const std::vector<const RatPoint*>* lines_ = nullptr;
   Bounds bounds_[2];
   std::vector<std::uint32_t> pool_index_[2];  // per ring vertex: its pool point, or kNone
   std::vector<char> cut_[2];                  // per ring vertex: its outgoing edge is cut
@@ -168,6 +183,15 @@ class RegionUnion {
   };
   std::vector<Element> elements_;
   std::vector<std::uint32_t> untouched_[2];  // rings with no cut edge outside the other region, copied
+  struct EdgeBox {
+    double xlo, xhi, ylo, yhi;
+    std::uint32_t side, k;
+  };
+  std::vector<EdgeBox> boxes_;
+  UnionFind groups_;
+  std::vector<std::int8_t> status_;
+  std::vector<std::uint32_t> out_first_, out_list_, fill_, cursor_, ring_;
+  std::vector<char> used_;
 
   std::uint32_t direction(std::uint32_t e, std::uint32_t side) const {
     const std::uint32_t* c = &split_.counts[(e * 2 + side) * 2];
@@ -178,11 +202,8 @@ class RegionUnion {
   // Marks the edges to cut: those whose box meets the box of an edge of the other side (a
   // sweep over the edges that meet the other region's box), then cuts them.
   void cut_near_edges() {
-    struct EdgeBox {
-      double xlo, xhi, ylo, yhi;
-      std::uint32_t side, k;
-    };
-    std::vector<EdgeBox> boxes;
+    std::vector<EdgeBox>& boxes = boxes_;
+    boxes.clear();
     for (std::uint32_t side = 0; side < 2; ++side) {
       const SupportedRings& rings = *parts_[side];
       const Bounds& other = bounds_[1 - side];
@@ -224,7 +245,7 @@ class RegionUnion {
         }
       }
     }
-    split_ = detail::split_segments(std::move(pool), segments_, PlanarMapOptions{2, false}, &lines_, true);
+    split_ = detail::split_segments(std::move(pool), segments_, PlanarMapOptions{2, false}, lines_, true);
   }
 
   void index_vertices() {
@@ -236,10 +257,10 @@ class RegionUnion {
     }
     for (std::size_t v = 0; v < nv; ++v) incident_first_[v + 1] += incident_first_[v];
     incident_.resize(incident_first_[nv]);
-    std::vector<std::uint32_t> fill(incident_first_.begin(), incident_first_.end() - 1);
+    fill_.assign(incident_first_.begin(), incident_first_.end() - 1);
     for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
-      incident_[fill[split_.edges[e].u]++] = e;
-      incident_[fill[split_.edges[e].v]++] = e;
+      incident_[fill_[split_.edges[e].u]++] = e;
+      incident_[fill_[split_.edges[e].v]++] = e;
     }
     for (std::uint32_t side = 0; side < 2; ++side) {
       on_[side].assign(nv, 0);
@@ -257,7 +278,7 @@ class RegionUnion {
     const detail::SplitEdge& edge = split_.edges[e];
     const detail::IndexedSegment& s = segments_[edge.support];
     const bool line_forward = direction(e, s.label) == 1;  // the line runs u -> v
-    const RatPoint *l0 = lines_[s.line0], *l1 = lines_[s.line1];
+    const RatPoint *l0 = (*lines_)[s.line0], *l1 = (*lines_)[s.line1];
     return (w == edge.u) == line_forward ? Ray{l0, l1} : Ray{l1, l0};
   }
 
@@ -291,13 +312,15 @@ class RegionUnion {
     const std::uint32_t other = 1 - side;
     const std::vector<char>& on_other = on_[other];
     const std::size_t nv = split_.vertices.size();
-    UnionFind groups(nv);
+    UnionFind& groups = groups_;
+    groups.reset(nv);
     auto alone = [&](std::uint32_t e) { return direction(e, side) != 0 && direction(e, other) == 0; };
     for (std::uint32_t e = 0; e < split_.edges.size(); ++e) {
       const detail::SplitEdge& edge = split_.edges[e];
       if (alone(e) && !on_other[edge.u] && !on_other[edge.v]) groups.unite(edge.u, edge.v);
     }
-    std::vector<std::int8_t> status(nv, -1);  // per group root: -1 unknown, 0 outside, 1 inside
+    std::vector<std::int8_t>& status = status_;  // per group root: -1 unknown, 0 outside, 1 inside
+    status.assign(nv, -1);
     for (std::uint32_t v = 0; v < nv; ++v) {
       if (on_[side][v] && !on_other[v] && outside(split_.vertices[v], bounds_[other])) status[groups.find(v)] = 0;
     }
@@ -318,7 +341,7 @@ class RegionUnion {
       }
       const std::uint32_t o = on_other[edge.u] ? edge.v : edge.u;
       std::int8_t& s = status[groups.find(o)];
-      if (s < 0) s = inside_region(split_.vertices[o], *parts_[other], lines_) ? 1 : 0;
+      if (s < 0) s = inside_region(split_.vertices[o], *parts_[other], *lines_) ? 1 : 0;
       inside_[e] = s == 1;
     }
     vertex_inside_[side].assign(nv, -1);
@@ -389,29 +412,29 @@ class RegionUnion {
     for (std::uint32_t k = rings.starts[r]; k < rings.starts[r + 1] && !meets_box; ++k) {
       meets_box = may_meet(rings.vertices[k].point, rings.vertices[next_in_ring(rings, r, k)].point, other);
     }
-    return meets_box && inside_region(rings.vertices[rings.starts[r]].point, *parts_[1 - side], lines_);
+    return meets_box && inside_region(rings.vertices[rings.starts[r]].point, *parts_[1 - side], *lines_);
   }
 
   // Are kept edges `in` then `out` collinear across their common vertex?
   bool straight(const Element& in, const Element& out) const {
     if (in.first != kNone || out.first != kNone) return false;
     if (in.line0 == out.line0 && in.line1 == out.line1) return true;  // pieces of one edge
-    return cross_sign(*lines_[in.line0], *lines_[in.line1], *lines_[out.line0], *lines_[out.line1]) == Sign::Zero;
+    return cross_sign(*(*lines_)[in.line0], *(*lines_)[in.line1], *(*lines_)[out.line0], *(*lines_)[out.line1]) == Sign::Zero;
   }
 
   SupportedRings chain() {
     SupportedRings out;
     const std::size_t nv = split_.vertices.size();
-    std::vector<std::uint32_t> out_first(nv + 1, 0), out_list(elements_.size());
+    std::vector<std::uint32_t>&out_first = out_first_, &out_list = out_list_, &cursor = cursor_, &ring = ring_;
+    out_first.assign(nv + 1, 0);
+    out_list.resize(elements_.size());
     for (const Element& el : elements_) ++out_first[el.from + 1];
     for (std::size_t v = 0; v < nv; ++v) out_first[v + 1] += out_first[v];
-    {
-      std::vector<std::uint32_t> fill(out_first.begin(), out_first.end() - 1);
-      for (std::uint32_t i = 0; i < elements_.size(); ++i) out_list[fill[elements_[i].from]++] = i;
-    }
-    std::vector<std::uint32_t> cursor(out_first.begin(), out_first.end() - 1);  // next unused element
-    std::vector<char> used(elements_.size(), 0);
-    std::vector<std::uint32_t> ring;
+    fill_.assign(out_first.begin(), out_first.end() - 1);
+    for (std::uint32_t i = 0; i < elements_.size(); ++i) out_list[fill_[elements_[i].from]++] = i;
+    cursor.assign(out_first.begin(), out_first.end() - 1);  // next unused element
+    std::vector<char>& used = used_;
+    used.assign(elements_.size(), 0);
     for (std::uint32_t start = 0; start < elements_.size(); ++start) {
       if (used[start]) continue;
       ring.clear();
@@ -475,7 +498,10 @@ class RegionUnion {
 
 std::optional<SupportedRings> unite_regions(const SupportedRings& a, const SupportedRings& b,
                                             const std::vector<const RatPoint*>& line_points, CutSize* cut) {
-  return RegionUnion(a, b, line_points).run(cut);
+  thread_local RegionUnion merge;
+  std::optional<SupportedRings> out = merge.run(a, b, line_points, cut);
+  merge.release_if_large();
+  return out;
 }
 
 }  // namespace msum

@@ -6,6 +6,7 @@
 
 #include "arrangement/planar_map_internal.hpp"
 #include "msum/error.hpp"
+#include "msum/kernel_metrics.hpp"
 
 namespace msum {
 
@@ -140,8 +141,8 @@ RatPoint PlanarMap::interior_point(std::uint32_t face) const {
     }
     if (!c || cross_sign(a, b, *c, p) == Sign::Positive) c = &p;
   }
-  if (!c) return RatPoint((v.x() + a.x() + b.x()) / 3, (v.y() + a.y() + b.y()) / 3);
-  return RatPoint((v.x() + c->x()) / 2, (v.y() + c->y()) / 2);
+  if (!c) return centroid(v, a, b);
+  return midpoint(v, *c);
 }
 
 }  // namespace msum

@@ -31,52 +31,22 @@
 // Candidates no shorter than the best single so far are dropped before their visibility test
 // (a pair holding one is longer than that single), which keeps the search near v in practice.
 // Lengths are compared exactly: squared lengths are rationals; a sum of two lengths against one
-// or two lengths is decided by compare_root_sums (a double filter with a proven error bound,
-// then the exact sign_of_sum of length_sum.hpp).
+// or two lengths is decided by the kernel's compare_root_sums (a double filter with a proven
+// error bound, then the exact root-sum sign; kernel_metrics.hpp).
 // Complexity: per reflex corner, in a face of m positions, O(m) candidates (a double box filter
 // against the best single's length first), O(m) per visibility test of the c candidates that
 // survive the length bound, O(c^2) pairs, and O(m) to cut the face: O(r m c + r c^2) overall,
 // O(r n^2) in the worst case. Predicates: orientation (also for the angular order around v),
 // on_segment, segments_intersect, in_segment_interior, line_intersection for the feet,
-// shoot_ray (all exact); squared lengths in GMP.
+// shoot_ray (all exact); squared lengths by the kernel's squared_distance.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "decompose/length_sum.hpp"
+#include "msum/kernel_metrics.hpp"
 #include "decompose/steiner_faces.hpp"
 
 namespace msum::decompose_detail {
-
-namespace {
-
-// ---- Exact comparison of sums of square roots --------------------------------------------------
-
-// sqrt(n / d) = sqrt(n d) / d as an exact term with sign `sign`.
-BigTerm root_term(const mpq_class& v, int sign) {
-  return BigTerm{mpq_class(sign, 1) / mpq_class(v.get_den()), mpz_class(v.get_num() * v.get_den())};
-}
-
-bool double_filter_applies(const mpq_class& v, double d) { return sgn(v) == 0 || (d > 1e-280 && d < 1e280); }
-
-}  // namespace
-
-// Filter: mpq get_d is within 2^-52 relative, sqrt adds 2^-53, and three additions add at most
-// 3 * 2^-53 * M with M the sum of the four roots: the double result is within 2^-50 M of the
-// exact one, and the filter trusts it only beyond 2^-45 M. Exact fallback: sign_of_sum
-// (length_sum.hpp) on the four terms.
-Sign compare_root_sums(const mpq_class& p, const mpq_class& q, const mpq_class& r, const mpq_class& s) {
-  const double fp = p.get_d(), fq = q.get_d(), fr = r.get_d(), fs = s.get_d();
-  if (double_filter_applies(p, fp) && double_filter_applies(q, fq) && double_filter_applies(r, fr) &&
-      double_filter_applies(s, fs)) {
-    const double a = std::sqrt(fp), b = std::sqrt(fq), c = std::sqrt(fr), d = std::sqrt(fs);
-    const double diff = (a + b) - (c + d);
-    const double bound = 0x1p-45 * (a + b + c + d);
-    if (diff > bound) return Sign::Positive;
-    if (diff < -bound) return Sign::Negative;
-  }
-  return sign_of_sum({root_term(p, 1), root_term(q, 1), root_term(r, -1), root_term(s, -1)});
-}
 
 namespace {
 
@@ -91,10 +61,7 @@ struct Candidate {
 
 // v + (b - a) rotated by 90 degrees: a point on the perpendicular to line ab through v.
 RatPoint perpendicular_through(const RatPoint& v, const RatPoint& a, const RatPoint& b) {
-  if (v.is_small() && a.is_small() && b.is_small()) {
-    return RatPoint(Point{v.ix() - (b.iy() - a.iy()), v.iy() + (b.ix() - a.ix())});
-  }
-  return RatPoint(v.x() - (b.y() - a.y()), v.y() + (b.x() - a.x()));
+  return v + perpendicular(a, b);
 }
 
 // |q - v| > bound is certain from the doubles alone along one axis: fx, fy are within 2^-51

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "msum/decompose.hpp"
+#include "msum/kernel_metrics.hpp"
 #include "msum/polygon.hpp"
 
 namespace msum::decompose_detail {
@@ -140,12 +141,6 @@ class DiagonalTable {
   std::size_t n_ = 0;
   std::vector<unsigned char> valid_;  // symmetric n x n
 };
-
-/// |p - q|^2 for grid points: differences < 2^32, so the sum of squares < 2^65, exact.
-inline detail::Int128 grid_squared_distance(const Point& p, const Point& q) {
-  const detail::Int128 dx = p.x - q.x, dy = p.y - q.y;
-  return dx * dx + dy * dy;
-}
 
 /// A left turn a -> b -> c, or straight on (180 degrees); false for a right turn and for turning
 /// back (a -> b -> a direction, as at a bridge end). Use it for every convexity test on ring

@@ -197,8 +197,6 @@ class SmallSide {
     return b_above ? o == Sign::Positive : o == Sign::Negative;
   }
 
-  static mpq_class area_term(const RatPoint& a, const RatPoint& b) { return a.x() * b.y() - b.x() * a.y(); }
-
   const FaceInfo& info(std::size_t id) {
     auto [it, fresh] = info_.try_emplace(id);
     if (!fresh) return it->second;
@@ -218,7 +216,7 @@ class SmallSide {
       const RatRing& ring = face.cycles[c];
       const std::size_t m = ring.size();
       fi.area[c].assign(m + 1, 0);
-      for (std::size_t k = 0; k < m; ++k) fi.area[c][k + 1] = fi.area[c][k] + area_term(ring[k], ring[(k + 1) % m]);
+      for (std::size_t k = 0; k < m; ++k) fi.area[c][k + 1] = fi.area[c][k] + shoelace_term(ring[k], ring[(k + 1) % m]);
       fi.crossing[c].resize(cycles);
       for (std::size_t h = 0; h < cycles; ++h) {
         if (h == c) continue;
@@ -255,7 +253,7 @@ class SmallSide {
     // the rest. On the outer cycle both rings turn counter-clockwise.
     const RatPoint& v = face.cycles[c][i];
     const RatPoint& w = face.cycles[c][j];
-    const mpq_class area_a = range(fi.area[c], i, j) + area_term(w, v);
+    const mpq_class area_a = range(fi.area[c], i, j) + shoelace_term(w, v);
     const mpq_class area_b = fi.area[c].back() - area_a;
     const bool a_bounded = sgn(area_a) > 0, b_bounded = sgn(area_b) > 0;
     MSUM_CHECK(a_bounded || b_bounded);

@@ -16,7 +16,7 @@
 // diagonals. Collinear vertices are legal: an angle of exactly 180 degrees is not reflex.
 // Complexity: O(n log n) per diagonal for the ranking, O(1) per visibility lookup, after the
 // O(n^3) worst-case table. Predicates: grid orientations (degree 2,
-// exact in __int128) and squared distances (degree 2, < 2^65, exact in __int128).
+// exact in __int128) and the kernel's squared_distance (degree 2, < 2^65, exact in __int128).
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
@@ -27,7 +27,6 @@ namespace msum::decompose_detail {
 
 namespace {
 
-using detail::Int128;
 
 using Indices = std::vector<std::uint32_t>;
 
@@ -81,7 +80,7 @@ class GreedySplitter {
   struct Candidate {
     std::size_t index;
     int rank;  // 2: eliminates both ends, 1: eliminates the reflex start, 0: neither
-    Int128 distance;
+    detail::UInt128 distance;
   };
 
   std::size_t choose_diagonal(const Indices& poly, std::size_t k) const {
@@ -99,7 +98,7 @@ class GreedySplitter {
         rank = 1;
         if (reflex_in(poly, j) && splits_convex(at_w, at_v.apex)) rank = 2;
       }
-      candidates.push_back({j, rank, grid_squared_distance(at_v.apex, w)});
+      candidates.push_back({j, rank, squared_distance(at_v.apex, w)});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
       if (a.rank != b.rank) return a.rank > b.rank;

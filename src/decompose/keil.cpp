@@ -69,15 +69,6 @@ namespace msum::decompose_detail {
 
 namespace keil {
 
-namespace {
-
-Point primitive(const Point& d) {
-  const Coord g = std::gcd(d.x < 0 ? -d.x : d.x, d.y < 0 ? -d.y : d.y);
-  return {d.x / g, d.y / g};
-}
-
-}  // namespace
-
 RingView::RingView(const VertexRing& ring, const DiagonalTable& table, std::size_t shift, bool mirrored)
     : n_(static_cast<int>(ring.size())), mirrored_(mirrored), ring_(&ring), table_(&table) {
   const std::size_t n = ring.size();
@@ -105,7 +96,7 @@ RingView::RingView(const VertexRing& ring, const DiagonalTable& table, std::size
   for (int v = 0; v < n_; ++v) {
     auto& dirs = directions_[static_cast<std::size_t>(v)];
     for (const auto* side : {&lower_[static_cast<std::size_t>(v)], &upper_[static_cast<std::size_t>(v)]}) {
-      for (int w : *side) dirs.emplace_back(primitive(point(w) - point(v)), w);
+      for (int w : *side) dirs.emplace_back(primitive_direction(point(w) - point(v)), w);
     }
     std::sort(dirs.begin(), dirs.end());
   }
@@ -116,7 +107,7 @@ bool RingView::usable(std::size_t a, std::size_t b) const {
 }
 
 int RingView::toward(int v, const Point& direction) const {
-  const Point key = primitive(direction);
+  const Point key = primitive_direction(direction);
   const auto& dirs = directions_[static_cast<std::size_t>(v)];
   auto it = std::lower_bound(dirs.begin(), dirs.end(), std::make_pair(key, INT_MIN));
   return it != dirs.end() && it->first == key ? it->second : -1;

@@ -31,7 +31,7 @@
 // root), and summed with relative error below (n - 1) u, so every cost is within rho = (n + 8)
 // 2^-52 of its value, relative. Comparisons whose intervals [v (1 - 2 rho), v (1 + 2 rho)]
 // overlap are decided exactly: both candidates are expanded into their diagonals and compared as
-// LengthSum values. So the optimum is exact, not merely within a bound.
+// RootSum values. So the optimum is exact, not merely within a bound.
 // Complexity: O(sum over runs of the sides among positions > i) transitions, i.e. O(m^2 r^2)
 // in the worst case (m positions, r reflex), each O(1) for A.1 and O(list sizes^2) for A.2,
 // plus O(m) per exact comparison. Predicates: convex_turn (exact, __int128) and point equality.
@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 namespace msum::decompose_detail {
 
@@ -166,12 +167,11 @@ class LengthDp {
         to_.push_back(b);
         const bool diagonal = b != a + 1;
         diagonal_.push_back(diagonal);
-        const UInt128 sq = diagonal ? squared_length(p_[a], p_[b]) : 0;
+        const detail::UInt128 sq = diagonal ? squared_distance(p_[a], p_[b]) : 0;
         radicand_.push_back(sq);
-        const std::uint64_t root = integer_sqrt(sq);
-        const bool exact = UInt128{root} * root == sq;
-        length_exact_.push_back(exact);
-        length_.push_back(exact ? static_cast<double>(root) : std::sqrt(static_cast<double>(sq)));
+        const std::optional<std::uint64_t> root = exact_integer_sqrt(sq);
+        length_exact_.push_back(root.has_value());
+        length_.push_back(root ? static_cast<double>(*root) : std::sqrt(static_cast<double>(sq)));
         in_[b].push_back(e);
       }
     }
@@ -200,16 +200,16 @@ class LengthDp {
       by_value = 1;
     } else {
       ++stats.exact_comparisons;
-      by_value = static_cast<int>(msum::decompose_detail::compare(exact_value(x.prov), exact_value(y.prov)));
+      by_value = static_cast<int>(msum::compare(exact_value(x.prov), exact_value(y.prov)));
     }
     if (by_value != 0 || curve_) return by_value;
     return x.pieces < y.pieces ? -1 : (x.pieces > y.pieces ? 1 : 0);
   }
 
-  LengthSum exact_value(const Prov& prov) const {
+  RootSum exact_value(const Prov& prov) const {
     std::vector<u32> edges;
     collect(prov, edges);
-    LengthSum sum;
+    RootSum sum;
     for (u32 e : edges) sum.add(1, radicand_[e]);
     return sum;
   }
@@ -472,7 +472,7 @@ class LengthDp {
   // Sides: ring edges (a, a+1) and valid pairs, numbered by first end, then second.
   std::vector<u32> from_, to_;
   std::vector<bool> diagonal_, length_exact_;
-  std::vector<UInt128> radicand_;
+  std::vector<detail::UInt128> radicand_;
   std::vector<double> length_;
   std::vector<u32> out_begin_;
   std::vector<std::vector<u32>> in_;  // sides into each position, increasing first end

@@ -6,14 +6,14 @@
 #include <vector>
 
 #include "decompose/decompose_internal.hpp"
-#include "decompose/length_sum.hpp"
+#include "msum/kernel_metrics.hpp"
 
 namespace msum::decompose_detail {
 
 /// One decomposition of a ring: its piece count, exact total diagonal length, diagonals.
 struct LengthPoint {
   std::size_t pieces = 0;
-  LengthSum length;     ///< exact total length of the diagonals (bridges not included)
+  RootSum length;       ///< exact total length of the diagonals (bridges not included)
   double approx = 0;    ///< length, for display
   std::vector<Diagonal> diagonals;
 };

@@ -6,7 +6,7 @@
 // positions, r reflex), O(m + number of valid pairs) memory per run plus one stored base chain
 // per valid pair. Among decompositions of minimum length it returns one with the fewest pieces.
 // Exactness: costs are doubles with a proven relative error bound; every comparison the bound
-// cannot decide is decided exactly on LengthSum values of the two candidates' diagonals, so the
+// cannot decide is decided exactly on RootSum values of the two candidates' diagonals, so the
 // result is exactly optimal. Collinear (180 degree) corners are convex (convex_turn).
 // Holes: the polygon is bridged first (footnote 4), the bridges are fixed ring edges, and the
 // result is optimal for the bridged ring only, not for the polygon with holes.

@@ -14,7 +14,7 @@
 //     piece perimeter;
 // (3) c* = min over the curves' points (a, chat_P(a)) x (b, chat_Q(b)) (Theorem A.3; a count
 //     between two points has the length of the lower one and only a larger k, so it never wins).
-// Every comparison is exact: LengthSum for integer points, sign_of_sum when a fixed decomposition
+// Every comparison is exact: RootSum for integer points, sign_of_root_sum when a fixed decomposition
 // of Q has Steiner points. Complexity: step (1) is that of A.2 (O(m^2 r^4) in the worst case;
 // with Pareto lists, usually far less), step (2) O(sum of curve sizes^2), step (3) O(a0_P a0_Q)
 // exact comparisons.
@@ -30,7 +30,7 @@
 #include "decompose/decompose_internal.hpp"
 #include "decompose/finish.hpp"
 #include "decompose/length_dp.hpp"
-#include "decompose/length_sum.hpp"
+#include "msum/kernel_metrics.hpp"
 
 namespace msum {
 
@@ -38,9 +38,9 @@ namespace decompose_detail {
 
 namespace {
 
-LengthSum ring_perimeter(const std::vector<Point>& points) {
-  LengthSum total;
-  for (std::size_t k = 0; k < points.size(); ++k) total += LengthSum::length(points[k], points[(k + 1) % points.size()]);
+RootSum ring_perimeter(const std::vector<Point>& points) {
+  RootSum total;
+  for (std::size_t k = 0; k < points.size(); ++k) total += RootSum::length(points[k], points[(k + 1) % points.size()]);
   return total;
 }
 
@@ -54,7 +54,7 @@ std::vector<LengthPoint> ring_curve(const VertexRing& ring, const DiagonalTable&
 // on each ring's curve (rings numbered over all components).
 struct SetPoint {
   std::size_t pieces = 0;
-  LengthSum length;
+  RootSum length;
   std::vector<std::uint32_t> choice;
 };
 
@@ -66,7 +66,7 @@ struct SetPlan {
   };
   std::vector<Component> components;
   std::vector<std::vector<LengthPoint>> curves;  // per ring over the set
-  LengthSum perimeter;
+  RootSum perimeter;
   std::vector<SetPoint> curve;
 };
 
@@ -126,7 +126,7 @@ SetPlan plan_set(const PolygonSet& set) {
 }
 
 // 2 Delta + pi: the summed perimeter of the pieces.
-LengthSum piece_perimeters(const SetPlan& plan, const SetPoint& point) { return 2 * point.length + plan.perimeter; }
+RootSum piece_perimeters(const SetPlan& plan, const SetPoint& point) { return 2 * point.length + plan.perimeter; }
 
 // The Decomposition of the set for one point of its curve.
 Decomposition build(const PolygonSet& set, const SetPlan& plan, const SetPoint& point) {
@@ -157,12 +157,12 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The summed perimeter of given pieces: exact as a LengthSum when every vertex is an integer
+// The summed perimeter of given pieces: exact as a RootSum when every vertex is an integer
 // point, otherwise as rational-coefficient terms.
 struct FixedPerimeter {
   bool integral = true;
-  LengthSum small;
-  std::vector<BigTerm> big;
+  RootSum small;
+  std::vector<RationalRootTerm> big;
 };
 
 FixedPerimeter fixed_perimeter(const std::vector<ConvexPiece>& pieces) {
@@ -175,9 +175,9 @@ FixedPerimeter fixed_perimeter(const std::vector<ConvexPiece>& pieces) {
       const RatPoint& a = piece[k];
       const RatPoint& b = piece[(k + 1) % piece.size()];
       if (out.integral) {
-        out.small += LengthSum::length(a.to_point(), b.to_point());
+        out.small += RootSum::length(a.to_point(), b.to_point());
       } else {
-        out.big.push_back(big_length(a, b));
+        out.big.push_back(length_term(a, b));
       }
     }
   }
@@ -198,11 +198,11 @@ Error unsupported(std::string message) {
 // points can win: between two of them c is a concave quadratic in a.)
 std::vector<Diagonal> mixed_self(const VertexRing& ring, const DiagonalTable& reflex_diagonals) {
   const std::vector<LengthPoint> curve = ring_curve(ring, reflex_diagonals);
-  const LengthSum perimeter = ring_perimeter(ring.points);
+  const RootSum perimeter = ring_perimeter(ring.points);
   std::size_t best = 0;
-  LengthSum best_cost;
+  RootSum best_cost;
   for (std::size_t t = 0; t < curve.size(); ++t) {
-    const LengthSum cost = static_cast<SInt128>(curve[t].pieces) * (2 * curve[t].length + perimeter);
+    const RootSum cost = static_cast<detail::Int128>(curve[t].pieces) * (2 * curve[t].length + perimeter);
     if (t == 0 || compare(cost, best_cost) == Sign::Negative) {
       best = t;
       best_cost = cost;
@@ -218,15 +218,15 @@ Result<MixedDecomposition> decompose_mixed(const PolygonSet& p, const PolygonSet
   const auto start = std::chrono::steady_clock::now();
   const SetPlan plan_p = plan_set(p);
   const SetPlan plan_q = plan_set(q);
-  std::vector<LengthSum> per_p, per_q;
+  std::vector<RootSum> per_p, per_q;
   for (const SetPoint& a : plan_p.curve) per_p.push_back(piece_perimeters(plan_p, a));
   for (const SetPoint& b : plan_q.curve) per_q.push_back(piece_perimeters(plan_q, b));
   std::size_t best_a = 0, best_b = 0;
-  LengthSum best_cost;
+  RootSum best_cost;
   for (std::size_t a = 0; a < plan_p.curve.size(); ++a) {
     for (std::size_t b = 0; b < plan_q.curve.size(); ++b) {
-      const LengthSum cost = static_cast<SInt128>(plan_q.curve[b].pieces) * per_p[a] +
-                             static_cast<SInt128>(plan_p.curve[a].pieces) * per_q[b];
+      const RootSum cost = static_cast<detail::Int128>(plan_q.curve[b].pieces) * per_p[a] +
+                           static_cast<detail::Int128>(plan_p.curve[a].pieces) * per_q[b];
       if ((a == 0 && b == 0) || compare(cost, best_cost) == Sign::Negative) {
         best_a = a;
         best_b = b;
@@ -252,16 +252,16 @@ Result<Decomposition> decompose_mixed_against(const PolygonSet& p, const Polygon
   if (pieces_area != q_area) return unsupported("mixed: the fixed decomposition's pieces do not have Q's area");
 
   const SetPlan plan_p = plan_set(p);
-  const SInt128 k_q = static_cast<SInt128>(fixed_q.pieces.size());
+  const detail::Int128 k_q = static_cast<detail::Int128>(fixed_q.pieces.size());
   const FixedPerimeter y_q = fixed_perimeter(fixed_q.pieces);
   // c(a) = k_Q X_P(a) + a Y_Q; c(a1) < c(a2) iff k_Q (X(a1) - X(a2)) + (a1 - a2) Y_Q < 0.
   auto less = [&](const SetPoint& a1, const SetPoint& a2) {
-    LengthSum diff = k_q * (piece_perimeters(plan_p, a1) - piece_perimeters(plan_p, a2));
-    const SInt128 dk = static_cast<SInt128>(a1.pieces) - static_cast<SInt128>(a2.pieces);
+    RootSum diff = k_q * (piece_perimeters(plan_p, a1) - piece_perimeters(plan_p, a2));
+    const detail::Int128 dk = static_cast<detail::Int128>(a1.pieces) - static_cast<detail::Int128>(a2.pieces);
     if (y_q.integral) return (diff + dk * y_q.small).sign() == Sign::Negative;
-    std::vector<BigTerm> terms = to_big_terms(diff);
-    for (const BigTerm& t : y_q.big) terms.push_back({t.coef * mpq_class(detail::to_mpz(dk)), t.radicand});
-    return sign_of_sum(terms) == Sign::Negative;
+    std::vector<RationalRootTerm> terms = to_rational_terms(diff);
+    for (const RationalRootTerm& t : y_q.big) terms.push_back({t.coef * mpq_class(detail::to_mpz(dk)), t.radicand});
+    return sign_of_root_sum(terms) == Sign::Negative;
   };
   std::size_t best = 0;
   for (std::size_t a = 1; a < plan_p.curve.size(); ++a) {

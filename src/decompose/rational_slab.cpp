@@ -109,7 +109,7 @@ std::vector<ConvexPiece> rational_slab(const RatPolygonWithHoles& polygon) {
         if (orientation(v, u, t) != Sign::Negative && orientation(v, t, w) != Sign::Negative) continue;
         std::optional<RatPoint> hit = shoot_horizontal(v, to_east, edges);
         if (!hit) continue;
-        const RatPoint mid(mpq_class((v.x() + hit->x()) / 2), v.y());
+        const RatPoint mid = midpoint(v, *hit);
         if (!inside(mid)) continue;
         if (to_east) {
           chords.push_back({v, std::move(*hit)});

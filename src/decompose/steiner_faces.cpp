@@ -36,8 +36,8 @@
 // Complexity: a cut is O(m) for a face with m positions, plus O(h m) point location when the face
 // has h holes; clear_segment is O(m); ab_run is O(m) per chord from scratch, O(changed chords)
 // per chord when reusing. Predicates: the kernel's orientation, compare_xy, on_segment,
-// in_segment_interior, segments_intersect, compare_angle (filtered, exact), the shoelace sign in
-// __int128 or filtered, and shoot_ray.
+// in_segment_interior, segments_intersect, compare_angle (filtered, exact), ring_orientation and
+// perpendicular (kernel_metrics.hpp), and shoot_ray.
 #include "decompose/steiner_faces.hpp"
 
 #include <algorithm>
@@ -81,16 +81,6 @@ bool eliminated_by(const FaceCorner& c, const std::vector<RatPoint>& ends) {
   return true;
 }
 
-mpq_class squared_distance(const RatPoint& a, const RatPoint& b) {
-  if (a.is_small() && b.is_small()) {
-    // Coordinates below 2^36: differences below 2^37, the sum of squares below 2^75.
-    const detail::Int128 dx = a.ix() - b.ix(), dy = a.iy() - b.iy();
-    return mpq_class(detail::to_mpz(dx * dx + dy * dy));
-  }
-  const mpq_class dx = a.x() - b.x(), dy = a.y() - b.y();
-  return dx * dx + dy * dy;
-}
-
 // ---- Faces ------------------------------------------------------------------------------------
 
 FaceCorner Face::corner(const FacePosition& at) const {
@@ -128,41 +118,6 @@ bool Face::is_convex() const { return cycles.size() == 1 && reflex_positions().e
 
 namespace {
 
-// Sign of a ring's signed area. Small integer points: the shoelace sum in __int128 (terms below
-// 2^73). Otherwise a double filter: each term's error is below 2^-49 of its absolute products
-// and the sum adds m 2^-53 of their total M, so |sum| > (m + 8) 2^-49 M decides; else GMP.
-Sign area_sign(const RatRing& ring) {
-  const std::size_t m = ring.size();
-  bool small = true, filterable = true;
-  for (const RatPoint& p : ring) {
-    small = small && p.is_small();
-    filterable = filterable && p.filterable();
-  }
-  if (small) {
-    detail::Int128 sum = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const RatPoint& a = ring[i];
-      const RatPoint& b = ring[(i + 1) % m];
-      sum += detail::Int128(a.ix()) * b.iy() - detail::Int128(b.ix()) * a.iy();
-    }
-    return sign_of(sum);
-  }
-  if (filterable) {
-    double sum = 0, magnitude = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const RatPoint& a = ring[i];
-      const RatPoint& b = ring[(i + 1) % m];
-      const double u = a.fx() * b.fy(), v = b.fx() * a.fy();
-      sum += u - v;
-      magnitude += std::fabs(u) + std::fabs(v);
-    }
-    const double bound = static_cast<double>(m + 8) * 0x1p-49 * magnitude;
-    if (sum > bound) return Sign::Positive;
-    if (sum < -bound) return Sign::Negative;
-  }
-  return sign_of(twice_signed_area(ring));
-}
-
 // p in the closed bounding box of the ring: not every vertex strictly on one side of p.
 bool in_box(const RatRing& ring, const RatPoint& p) {
   bool all_left = true, all_right = true, all_below = true, all_above = true;
@@ -179,7 +134,7 @@ bool in_box(const RatRing& ring, const RatPoint& p) {
 std::vector<Face> faces_of_cycles(std::vector<RatRing> cycles) {
   std::vector<std::size_t> outer, holes;
   for (std::size_t i = 0; i < cycles.size(); ++i) {
-    const Sign s = area_sign(cycles[i]);
+    const Sign s = ring_orientation(cycles[i]);
     MSUM_CHECK(s != Sign::Zero);
     (s == Sign::Positive ? outer : holes).push_back(i);
   }
@@ -280,7 +235,8 @@ std::vector<Face> cut(Face face, const RatPoint& p, const RatPoint& q) {
   walk(ring, from_q, (from_p + twice_m - from_q) % twice_m, second);
   second.push_back(p);
   // An outer cycle gives two outer cycles. A hole gives a hole and a pocket (an outer cycle).
-  const bool first_outer = area_sign(first) == Sign::Positive, second_outer = area_sign(second) == Sign::Positive;
+  const bool first_outer = ring_orientation(first) == Sign::Positive;
+  const bool second_outer = ring_orientation(second) == Sign::Positive;
   MSUM_CHECK(first_outer || second_outer);
   MSUM_CHECK(ap->cycle == 0 ? (first_outer && second_outer) : !(first_outer && second_outer));
   Face a, b;  // a: bounded by `first` (outer) or holding it (hole); b likewise for `second`
@@ -410,8 +366,7 @@ RatPoint nearer_hit(const RatPoint& from, const RatPoint& toward, const RatPoint
     if (segments_intersect(from, hit, s.a, s.b)) meeting.push_back(s);
   }
   if (meeting.empty()) return hit;
-  const RatPoint d = toward - from;
-  const RatPoint n(mpq_class(-d.y()), d.x());  // d turned by 90 degrees
+  const RatPoint n = perpendicular(from, toward);  // toward - from turned by 90 degrees
   meeting.push_back({hit + n, hit - n});
   const std::vector<Segment> none;
   return shoot_ray(from, toward, meeting, none);

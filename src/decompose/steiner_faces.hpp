@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "decompose/decompose_internal.hpp"
+#include "msum/kernel_metrics.hpp"
 
 namespace msum::decompose_detail {
 
@@ -34,13 +35,6 @@ bool splits_convex(const FaceCorner& corner, const RatPoint& toward);
 /// The chords from the apex to `ends` (those pointing into the corner) cut the corner into
 /// angles of at most 180 degrees. Sorting by angle, then one orientation per gap.
 bool eliminated_by(const FaceCorner& corner, const std::vector<RatPoint>& ends);
-
-/// |a - b|^2, exact.
-mpq_class squared_distance(const RatPoint& a, const RatPoint& b);
-
-/// Sign of (sqrt(p) + sqrt(q)) - (sqrt(r) + sqrt(s)) for rationals p, q, r, s >= 0, exact
-/// (a certified double filter, then GMP; ab_variants.cpp).
-Sign compare_root_sums(const mpq_class& p, const mpq_class& q, const mpq_class& r, const mpq_class& s);
 
 struct FacePosition {
   std::size_t cycle = 0;

@@ -31,7 +31,7 @@
 namespace msum::decompose_detail {
 
 inline bool strictly_left(const Point& a, const Point& b, const Point& c) {
-  return detail::Int128(b.x - a.x) * (c.y - a.y) - detail::Int128(b.y - a.y) * (c.x - a.x) > 0;
+  return orientation(a, b, c) == Sign::Positive;
 }
 
 // Sides (ring edges and diagonals) of a ring and the sub-polygons they bound.

@@ -12,7 +12,8 @@
 // traced with the rule of subdivision.cpp: after arriving at v from u, leave along the edge just
 // clockwise of v->u. Complexity: O(n log n) for (1)-(2) and (4); (3) is O(n) candidates times
 // O(n) per visibility test per hole in the worst case, usually a few candidates.
-// Predicates: the kernel's grid orientation and dot products in __int128 (exact for |c| <= 2^31 - 1).
+// Predicates: the kernel's grid orientation, dot_sign, squared_distance and ring_orientation
+// (kernel_metrics.hpp; all in __int128, exact for |c| <= 2^31 - 1).
 #include <algorithm>
 #include <map>
 #include <numeric>
@@ -23,7 +24,6 @@ namespace msum::decompose_detail {
 
 namespace {
 
-using detail::Int128;
 
 int orient(const Point& a, const Point& b, const Point& c) { return static_cast<int>(orientation(a, b, c)); }
 
@@ -108,7 +108,7 @@ bool convex_turn(const Point& a, const Point& b, const Point& c) {
   const Sign turn = orientation(a, b, c);
   if (turn != Sign::Zero) return turn == Sign::Positive;
   // Collinear: straight on is convex (180 degrees); turning back (a spike) is not.
-  return Int128(a.x - b.x) * (c.x - b.x) + Int128(a.y - b.y) * (c.y - b.y) < 0;
+  return dot_sign(b, a, c) == Sign::Negative;
 }
 
 std::vector<VertexRing> make_vertex_rings(const PolygonWithHoles& polygon) {
@@ -154,7 +154,7 @@ std::vector<VertexRing> make_vertex_rings(const PolygonWithHoles& polygon) {
       if (components.find(r) == joined) candidates.insert(candidates.end(), rings[r].begin(), rings[r].end());
     }
     std::sort(candidates.begin(), candidates.end(), [&](const Point& a, const Point& b) {
-      const Int128 da = grid_squared_distance(h, a), db = grid_squared_distance(h, b);
+      const detail::UInt128 da = squared_distance(h, a), db = squared_distance(h, b);
       return da != db ? da < db : a < b;
     });
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -229,14 +229,13 @@ std::vector<VertexRing> make_vertex_rings(const PolygonWithHoles& polygon) {
     MSUM_CHECK(u == start.first && v == start.second);
     total_walked += face.points.size();
     const std::size_t n = face.points.size();
-    Int128 twice_area = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Point& a = face.points[i];
       const Point& b = face.points[(i + 1) % n];
-      twice_area += Int128(a.x) * b.y - Int128(b.x) * a.y;
       face.reflex.push_back(orientation(a, b, face.points[(i + n - 1) % n]) == Sign::Negative);
     }
-    MSUM_CHECK(twice_area > 0);  // a face of the region, not an unbridged hole
+    // A face of the region, not an unbridged hole.
+    MSUM_CHECK(ring_orientation(face.points) == Sign::Positive);
     out.push_back(std::move(face));
   }
   MSUM_CHECK(total_walked == traceable_count);

@@ -1,54 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
-// Polygon value types: signed area, convexity, reversal, vertex counts, conversion to rationals.
+// Polygon value types: signed area (the kernel's, kernel_metrics.hpp), convexity, reversal, vertex
+// counts, conversion to rationals.
 #include <algorithm>
 
+#include "msum/kernel_metrics.hpp"
 #include "msum/polygon.hpp"
 
 namespace msum {
 
-namespace {
+mpq_class twice_signed_area(const Ring& ring) { return twice_signed_area(std::span<const Point>(ring)); }
 
-__extension__ typedef __int128 i128;
-
-// Coordinates below 2^31 in magnitude (the exact range, with a little room).
-bool all_small(const Ring& ring) {
-  constexpr Coord kLimit = Coord{1} << 31;
-  return std::all_of(ring.begin(), ring.end(),
-                     [](const Point& p) { return p.x > -kLimit && p.x < kLimit && p.y > -kLimit && p.y < kLimit; });
-}
-
-
-}  // namespace
-
-mpq_class twice_signed_area(const Ring& ring) {
-  const std::size_t n = ring.size();
-  if (n < 3) return 0;
-  const Point& o = ring[0];
-  if (all_small(ring)) {
-    // Shoelace about vertex 0: differences < 2^32, each cross product < 2^65, and a sum of
-    // n < 2^60 of them stays below 2^125.
-    i128 sum = 0;
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      Point u = ring[i] - o, v = ring[i + 1] - o;
-      sum += static_cast<i128>(u.x) * v.y - static_cast<i128>(u.y) * v.x;
-    }
-    return mpq_class(detail::to_mpz(sum));
-  }
-  mpz_class sum = 0;
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    mpz_class ux = mpz_class(ring[i].x) - o.x, uy = mpz_class(ring[i].y) - o.y;
-    mpz_class vx = mpz_class(ring[i + 1].x) - o.x, vy = mpz_class(ring[i + 1].y) - o.y;
-    sum += ux * vy - uy * vx;
-  }
-  return mpq_class(sum);
-}
-
-mpq_class twice_signed_area(const RatRing& ring) {
-  const std::size_t n = ring.size();
-  mpq_class sum = 0;
-  for (std::size_t i = 1; i + 1 < n; ++i) sum += cross(ring[0], ring[i], ring[i + 1]);
-  return sum;
-}
+mpq_class twice_signed_area(const RatRing& ring) { return twice_signed_area(std::span<const RatPoint>(ring)); }
 
 mpq_class Polygon::area() const {
   mpq_class a = twice_signed_area(vertices_) / 2;

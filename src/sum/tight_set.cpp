@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "msum/arrangement.hpp"
+#include "msum/kernel_metrics.hpp"
 #include "msum/sum.hpp"
 #include "sum/exact_box.hpp"
 
@@ -94,7 +95,7 @@ TightSet tight_set_of_convex(const std::vector<ConvexPiece>& pieces) {
   for (std::size_t e = 0; e < he.size(); e += 2) {
     if (he[e].coverage == 0 || he[e + 1].coverage == 0) continue;
     const std::uint32_t a = he[e].origin, b = he[e + 1].origin;
-    const RatPoint mid((v[a].x() + v[b].x()) / 2, (v[a].y() + v[b].y()) / 2);
+    const RatPoint mid = midpoint(v[a], v[b]);
     if (grid.inside_some_piece(mid)) continue;
     tight_edge[e / 2] = 1;
     on_tight_edge[a] = on_tight_edge[b] = 1;

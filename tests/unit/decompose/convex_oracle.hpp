@@ -16,12 +16,12 @@
 #include <vector>
 
 #include "decompose/decompose_internal.hpp"
-#include "decompose/length_sum.hpp"
+#include "msum/kernel_metrics.hpp"
 
 namespace msum::test_oracle {
 
 using decompose_detail::Diagonal;
-using decompose_detail::LengthSum;
+using msum::RootSum;
 using decompose_detail::VertexRing;
 
 __extension__ typedef __int128 I128;
@@ -108,23 +108,23 @@ class ConvexDecompositions {
   const std::function<void(const std::vector<Diagonal>&)>* visit_ = nullptr;
 };
 
-inline LengthSum total_length(const VertexRing& ring, const std::vector<Diagonal>& diagonals) {
-  LengthSum sum;
-  for (const Diagonal& d : diagonals) sum += LengthSum::length(ring.points[d.first], ring.points[d.second]);
+inline RootSum total_length(const VertexRing& ring, const std::vector<Diagonal>& diagonals) {
+  RootSum sum;
+  for (const Diagonal& d : diagonals) sum += RootSum::length(ring.points[d.first], ring.points[d.second]);
   return sum;
 }
 
-inline LengthSum ring_perimeter(const VertexRing& ring) {
-  LengthSum sum;
-  for (std::size_t k = 0; k < ring.size(); ++k) sum += LengthSum::length(ring.points[k], ring.points[ring.next(k)]);
+inline RootSum ring_perimeter(const VertexRing& ring) {
+  RootSum sum;
+  for (std::size_t k = 0; k < ring.size(); ++k) sum += RootSum::length(ring.points[k], ring.points[ring.next(k)]);
   return sum;
 }
 
 /// For each piece count k (index k), the minimum total diagonal length over decompositions into
-/// exactly k pieces (empty LengthSum and absent flag when there is none), by the search above.
+/// exactly k pieces (empty RootSum and absent flag when there is none), by the search above.
 struct ExactCurve {
   std::vector<bool> present;
-  std::vector<LengthSum> length;
+  std::vector<RootSum> length;
   std::size_t decompositions = 0;
 };
 
@@ -133,11 +133,11 @@ inline ExactCurve exact_curve(const VertexRing& ring) {
   ConvexDecompositions search(ring, all);
   ExactCurve curve;
   curve.present.assign(ring.size() + 1, false);
-  curve.length.assign(ring.size() + 1, LengthSum());
+  curve.length.assign(ring.size() + 1, RootSum());
   search.for_each([&](const std::vector<Diagonal>& diagonals) {
     ++curve.decompositions;
     const std::size_t k = diagonals.size() + 1;
-    const LengthSum l = total_length(ring, diagonals);
+    const RootSum l = total_length(ring, diagonals);
     if (!curve.present[k] || compare(l, curve.length[k]) == Sign::Negative) {
       curve.present[k] = true;
       curve.length[k] = l;

@@ -31,7 +31,7 @@ VertexRing simple_ring(const std::vector<Ring>& rings) {
 
 // The oracle's minimum length, and the fewest pieces among decompositions of that length.
 struct Optimum {
-  LengthSum length;
+  RootSum length;
   std::size_t pieces = 0;
 };
 
@@ -64,7 +64,7 @@ void expect_matches_oracle(const VertexRing& ring, const std::string& label) {
   ASSERT_FALSE(points.empty());
   EXPECT_EQ(points.back().pieces, point.pieces);
   bool seen = false;
-  LengthSum at_most;
+  RootSum at_most;
   std::size_t next = 0;
   for (std::size_t a = 1; a <= point.pieces; ++a) {
     if (curve.present[a] && (!seen || compare(curve.length[a], at_most) == Sign::Negative)) {
@@ -82,16 +82,16 @@ void expect_matches_oracle(const VertexRing& ring, const std::string& label) {
   EXPECT_EQ(next, points.size());
 
   // mixed_self: the decomposition minimising k (2 Delta + pi) (c of P + P decomposed alike).
-  const LengthSum perimeter = test_oracle::ring_perimeter(ring);
+  const RootSum perimeter = test_oracle::ring_perimeter(ring);
   bool have = false;
-  LengthSum best_cost;
+  RootSum best_cost;
   for (std::size_t k = 1; k < curve.present.size(); ++k) {
     if (!curve.present[k]) continue;
-    const LengthSum cost = static_cast<SInt128>(k) * (2 * curve.length[k] + perimeter);
+    const RootSum cost = static_cast<detail::Int128>(k) * (2 * curve.length[k] + perimeter);
     if (!have || compare(cost, best_cost) == Sign::Negative) best_cost = cost, have = true;
   }
   const std::vector<Diagonal> self = mixed_self(ring, table);
-  const LengthSum self_cost = static_cast<SInt128>(self.size() + 1) * (2 * total_length(ring, self) + perimeter);
+  const RootSum self_cost = static_cast<detail::Int128>(self.size() + 1) * (2 * total_length(ring, self) + perimeter);
   EXPECT_EQ(compare(self_cost, best_cost), Sign::Zero) << self_cost.to_string() << " vs " << best_cost.to_string();
 }
 
@@ -99,7 +99,7 @@ TEST(MinLengthConvex, LShapeTakesOneShortDiagonal) {
   const VertexRing ring = simple_ring({{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}}});
   const LengthPoint point = min_length_point(ring, DiagonalTable(ring, true));
   EXPECT_EQ(point.pieces, 2u);
-  EXPECT_EQ(compare(point.length, LengthSum::sqrt_of(8)), Sign::Zero);
+  EXPECT_EQ(compare(point.length, RootSum::sqrt_of(8)), Sign::Zero);
   expect_matches_oracle(ring, "l shape");
 }
 
@@ -109,7 +109,7 @@ TEST(MinLengthConvex, FacingNotchesShareOneDiagonal) {
   const VertexRing ring = simple_ring({{{0, 0}, {4, 0}, {5, 3}, {6, 0}, {10, 0}, {10, 10}, {6, 10}, {5, 7}, {4, 10}, {0, 10}}});
   const LengthPoint point = min_length_point(ring, DiagonalTable(ring, true));
   EXPECT_EQ(point.pieces, 2u);
-  EXPECT_EQ(compare(point.length, LengthSum::sqrt_of(16)), Sign::Zero);
+  EXPECT_EQ(compare(point.length, RootSum::sqrt_of(16)), Sign::Zero);
   expect_matches_oracle(ring, "facing notches");
 }
 
@@ -137,7 +137,7 @@ TEST(MinLengthConvex, KnifeTakesMorePiecesThanMinConvex) {
   const LengthPoint point = min_length_point(ring, DiagonalTable(ring, true));
   EXPECT_EQ(fewest_pieces(ring), 2u);
   EXPECT_EQ(point.pieces, 3u);
-  EXPECT_EQ(compare(point.length, LengthSum::sqrt_of(16)), Sign::Zero);
+  EXPECT_EQ(compare(point.length, RootSum::sqrt_of(16)), Sign::Zero);
   expect_matches_oracle(ring, "knife");
   // The same without collinear helpers: the reflex (-3, 0) takes the diagonals of length 2 and 5
   // to (-3, 2) and (-3, -5) (total 7) rather than the single one of length sqrt(50) to (4, -1).
@@ -145,7 +145,7 @@ TEST(MinLengthConvex, KnifeTakesMorePiecesThanMinConvex) {
   const LengthPoint bent_point = min_length_point(bent, DiagonalTable(bent, true));
   EXPECT_EQ(fewest_pieces(bent), 2u);
   EXPECT_EQ(bent_point.pieces, 3u);
-  EXPECT_EQ(compare(bent_point.length, LengthSum::sqrt_of(49)), Sign::Zero);
+  EXPECT_EQ(compare(bent_point.length, RootSum::sqrt_of(49)), Sign::Zero);
   expect_matches_oracle(bent, "bent knife");
 }
 

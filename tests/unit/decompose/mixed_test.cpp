@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "decompose/finish.hpp"
-#include "decompose/length_sum.hpp"
+#include "msum/kernel_metrics.hpp"
 #include "msum/decompose.hpp"
 #include "support/generators.hpp"
 #include "unit/decompose/convex_oracle.hpp"
@@ -33,38 +33,38 @@ PolygonSet set_of(const std::vector<std::vector<Ring>>& components) {
 }
 
 // Summed perimeter of pieces with integer vertices.
-LengthSum perimeter_of(const std::vector<ConvexPiece>& pieces) {
-  LengthSum s;
+RootSum perimeter_of(const std::vector<ConvexPiece>& pieces) {
+  RootSum s;
   for (const ConvexPiece& piece : pieces) {
-    for (std::size_t k = 0; k < piece.size(); ++k) s += LengthSum::length(piece[k].to_point(), piece[(k + 1) % piece.size()].to_point());
+    for (std::size_t k = 0; k < piece.size(); ++k) s += RootSum::length(piece[k].to_point(), piece[(k + 1) % piece.size()].to_point());
   }
   return s;
 }
 
-LengthSum mixed_cost(const Decomposition& p, const Decomposition& q) {
-  return static_cast<SInt128>(q.pieces.size()) * perimeter_of(p.pieces) + static_cast<SInt128>(p.pieces.size()) * perimeter_of(q.pieces);
+RootSum mixed_cost(const Decomposition& p, const Decomposition& q) {
+  return static_cast<detail::Int128>(q.pieces.size()) * perimeter_of(p.pieces) + static_cast<detail::Int128>(p.pieces.size()) * perimeter_of(q.pieces);
 }
 
 // Per piece count k, the least summed piece perimeter S(k) of a polygon set (several simple
 // components): the components' exact curves combined over every split of k.
 struct SetCurve {
   std::vector<bool> present;
-  std::vector<LengthSum> perimeter;
+  std::vector<RootSum> perimeter;
 };
 
 SetCurve set_curve(const PolygonSet& set) {
-  SetCurve acc{{true}, {LengthSum()}};
+  SetCurve acc{{true}, {RootSum()}};
   for (const PolygonWithHoles& polygon : set.polygons()) {
     EXPECT_FALSE(polygon.has_holes());
     const VertexRing ring = make_vertex_rings(polygon).front();
     const ExactCurve curve = exact_curve(ring);
-    const LengthSum pi = test_oracle::ring_perimeter(ring);
+    const RootSum pi = test_oracle::ring_perimeter(ring);
     SetCurve next{std::vector<bool>(acc.present.size() + curve.present.size(), false),
-                  std::vector<LengthSum>(acc.present.size() + curve.present.size())};
+                  std::vector<RootSum>(acc.present.size() + curve.present.size())};
     for (std::size_t a = 0; a < acc.present.size(); ++a) {
       for (std::size_t k = 1; k < curve.present.size(); ++k) {
         if (!acc.present[a] || !curve.present[k]) continue;
-        const LengthSum s = acc.perimeter[a] + pi + 2 * curve.length[k];
+        const RootSum s = acc.perimeter[a] + pi + 2 * curve.length[k];
         if (!next.present[a + k] || compare(s, next.perimeter[a + k]) == Sign::Negative) {
           next.present[a + k] = true;
           next.perimeter[a + k] = s;
@@ -76,14 +76,14 @@ SetCurve set_curve(const PolygonSet& set) {
   return acc;
 }
 
-LengthSum oracle_mixed(const PolygonSet& p, const PolygonSet& q) {
+RootSum oracle_mixed(const PolygonSet& p, const PolygonSet& q) {
   const SetCurve cp = set_curve(p), cq = set_curve(q);
   bool have = false;
-  LengthSum best;
+  RootSum best;
   for (std::size_t a = 1; a < cp.present.size(); ++a) {
     for (std::size_t b = 1; b < cq.present.size(); ++b) {
       if (!cp.present[a] || !cq.present[b]) continue;
-      const LengthSum c = static_cast<SInt128>(b) * cp.perimeter[a] + static_cast<SInt128>(a) * cq.perimeter[b];
+      const RootSum c = static_cast<detail::Int128>(b) * cp.perimeter[a] + static_cast<detail::Int128>(a) * cq.perimeter[b];
       if (!have || compare(c, best) == Sign::Negative) best = c, have = true;
     }
   }
@@ -122,8 +122,8 @@ void expect_mixed_matches_oracle(const PolygonSet& p, const PolygonSet& q, const
   ASSERT_TRUE(r.ok());
   expect_valid(p, r.value().p);
   expect_valid(q, r.value().q);
-  const LengthSum c = mixed_cost(r.value().p, r.value().q);
-  const LengthSum best = oracle_mixed(p, q);
+  const RootSum c = mixed_cost(r.value().p, r.value().q);
+  const RootSum best = oracle_mixed(p, q);
   EXPECT_EQ(compare(c, best), Sign::Zero) << c.to_string() << " vs " << best.to_string();
   EXPECT_NEAR(r.value().cost, c.approx(), 1e-9 * c.approx());
 }
@@ -197,22 +197,22 @@ TEST(MixedDecomposition, AgainstAFixedDecompositionOfQ) {
       ASSERT_TRUE(r.ok());
       expect_valid(p, r.value());
       // Oracle: min over counts of P of k_Q S_P(k) + k S_Q, exactly.
-      std::vector<BigTerm> s_q;
+      std::vector<RationalRootTerm> s_q;
       for (const ConvexPiece& piece : fixed_q.pieces) {
-        for (std::size_t k = 0; k < piece.size(); ++k) s_q.push_back(big_length(piece[k], piece[(k + 1) % piece.size()]));
+        for (std::size_t k = 0; k < piece.size(); ++k) s_q.push_back(length_term(piece[k], piece[(k + 1) % piece.size()]));
       }
-      auto cost = [&](std::size_t k_p, const LengthSum& s_p) {
-        std::vector<BigTerm> terms = to_big_terms(static_cast<SInt128>(fixed_q.pieces.size()) * s_p);
-        for (const BigTerm& t : s_q) terms.push_back({t.coef * static_cast<long>(k_p), t.radicand});
+      auto cost = [&](std::size_t k_p, const RootSum& s_p) {
+        std::vector<RationalRootTerm> terms = to_rational_terms(static_cast<detail::Int128>(fixed_q.pieces.size()) * s_p);
+        for (const RationalRootTerm& t : s_q) terms.push_back({t.coef * static_cast<long>(k_p), t.radicand});
         return terms;
       };
       const SetCurve curve = set_curve(p);
-      std::vector<BigTerm> got = cost(r.value().pieces.size(), perimeter_of(r.value().pieces));
+      std::vector<RationalRootTerm> got = cost(r.value().pieces.size(), perimeter_of(r.value().pieces));
       for (std::size_t k = 1; k < curve.present.size(); ++k) {
         if (!curve.present[k]) continue;
-        std::vector<BigTerm> diff = got;
-        for (const BigTerm& t : cost(k, curve.perimeter[k])) diff.push_back({-t.coef, t.radicand});
-        EXPECT_NE(sign_of_sum(diff), Sign::Positive) << "k = " << k;
+        std::vector<RationalRootTerm> diff = got;
+        for (const RationalRootTerm& t : cost(k, curve.perimeter[k])) diff.push_back({-t.coef, t.radicand});
+        EXPECT_NE(sign_of_root_sum(diff), Sign::Positive) << "k = " << k;
       }
     }
   }

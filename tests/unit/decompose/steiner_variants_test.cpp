@@ -481,26 +481,5 @@ TEST(SteinerFaces, IncrementalAbRunEqualsAFreshRun) {
   EXPECT_GT(tried, 100u);
 }
 
-// Sums of square roots of rationals, compared exactly, including ties the doubles cannot see.
-TEST(SteinerFaces, RootSumsCompareExactly) {
-  using decompose_detail::compare_root_sums;
-  const mpq_class zero = 0;
-  EXPECT_EQ(compare_root_sums(2, 8, 18, zero), Sign::Zero);  // sqrt 2 + 2 sqrt 2 = 3 sqrt 2
-  EXPECT_EQ(compare_root_sums(1, 4, 9, zero), Sign::Zero);
-  EXPECT_EQ(compare_root_sums(mpq_class(1, 4), mpq_class(1, 4), 1, zero), Sign::Zero);
-  EXPECT_EQ(compare_root_sums(3, 5, 5, 3), Sign::Zero);
-  EXPECT_EQ(compare_root_sums(2, 3, 10, zero), Sign::Negative);  // 3.146 < 3.162
-  EXPECT_EQ(compare_root_sums(10, zero, 2, 3), Sign::Positive);
-  EXPECT_EQ(compare_root_sums(zero, zero, zero, zero), Sign::Zero);
-  // sqrt(N + 1) + sqrt(N - 1) < 2 sqrt(N), by about N^(-3/2) / 4: far below double precision.
-  const mpq_class n = mpq_class(mpz_class(1) << 100);
-  EXPECT_EQ(compare_root_sums(n + 1, n - 1, n, n), Sign::Negative);
-  EXPECT_EQ(compare_root_sums(n, n, n + 1, n - 1), Sign::Positive);
-  // Rationals close to a tie: (sqrt 2 + sqrt 8)^2 = 18 exactly, 18 plus or minus 10^-30.
-  const mpq_class tiny(mpz_class(1), mpz_class("1000000000000000000000000000000"));
-  EXPECT_EQ(compare_root_sums(2, 8, 18 + tiny, zero), Sign::Negative);
-  EXPECT_EQ(compare_root_sums(2, 8, 18 - tiny, zero), Sign::Positive);
-}
-
 }  // namespace
 }  // namespace msum

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Exact sums of square roots: square-free forms, canonical merging, and certified sign evaluation.
+// Exact sums of square roots ("root sums"): square-free forms, canonical merging, certified sign
+// evaluation, and the comparison of two sums of two square roots of rationals.
 //
-// Used by the length-optimal decompositions (paper Appendix A.1-A.3), whose costs are total
-// lengths of diagonals between grid points.
+// Used by the length-optimal decompositions (paper Appendix A.1-A.3, and the min-length
+// angle-bisector variants of section 5.3), whose costs are total lengths of diagonals.
 // Steps of compare(A, B), i.e. of the sign of D = A - B = sum_i c_i sqrt(a_i):
 // (1) a double evaluation with a forward error bound decides unless |D| is tiny;
 // (2) each a_i is written s_i^2 f_i with f_i square-free (square_free_form) and terms with equal
@@ -13,16 +14,22 @@
 // Complexity: step (2) is O(k log k) after the factorisations; a factorisation divides by the
 // primes up to the cube root of what is left (at most 2^22, about 3 * 10^5 divisions, for the
 // largest radicands below 2^66; a few hundred for coordinates below 10^4) and is cached.
-// Predicates: integer arithmetic only (__int128, GMP); doubles only in the certified filter.
-#include "decompose/length_sum.hpp"
-
+// Integer arithmetic only (__int128, GMP); doubles only in the certified filters. Counted: a
+// sign decided in step (1) as filtered, otherwise as exact.
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
-namespace msum::decompose_detail {
+#include "kernel/counting.hpp"
+#include "msum/error.hpp"
+#include "msum/kernel_metrics.hpp"
+
+namespace msum {
 
 namespace {
+
+using detail::Int128;
+using detail::UInt128;
 
 constexpr double kUnit = 0x1p-53;  // unit roundoff of double
 
@@ -127,7 +134,7 @@ mpz_class to_mpz_unsigned(UInt128 v) {
   return (hi << 64) + lo;
 }
 
-double to_double(SInt128 v) { return static_cast<double>(v); }
+double to_double(Int128 v) { return static_cast<double>(v); }
 
 std::string u128_string(UInt128 v) {
   if (v == 0) return "0";
@@ -139,18 +146,18 @@ std::string u128_string(UInt128 v) {
   return {s.rbegin(), s.rend()};
 }
 
-std::string i128_string(SInt128 v) {
+std::string i128_string(Int128 v) {
   return v < 0 ? "-" + u128_string(static_cast<UInt128>(-v)) : u128_string(static_cast<UInt128>(v));
 }
 
 // Sign of sum C sqrt(f) over canonical terms (non-empty, so non-zero): fixed point at p bits,
 // p = 128, 256, ...; each floor square root errs by less than 1, so the error is below sum |C|.
-Sign sign_of_canonical(const std::vector<LengthSum::Term>& canonical) {
+Sign sign_of_canonical(const std::vector<RootSum::Term>& canonical) {
   mpz_class bound = 0;
-  for (const LengthSum::Term& t : canonical) bound += abs(detail::to_mpz(t.coef));
+  for (const RootSum::Term& t : canonical) bound += abs(detail::to_mpz(t.coef));
   for (unsigned long bits = 128;; bits *= 2) {
     mpz_class total = 0;
-    for (const LengthSum::Term& t : canonical) {
+    for (const RootSum::Term& t : canonical) {
       mpz_class scaled = to_mpz_unsigned(t.radicand) << (2 * bits);
       mpz_class root;
       mpz_sqrt(root.get_mpz_t(), scaled.get_mpz_t());
@@ -161,11 +168,6 @@ Sign sign_of_canonical(const std::vector<LengthSum::Term>& canonical) {
 }
 
 }  // namespace
-
-UInt128 squared_length(const Point& p, const Point& q) {
-  const SInt128 dx = p.x - q.x, dy = p.y - q.y;
-  return static_cast<UInt128>(dx * dx) + static_cast<UInt128>(dy * dy);
-}
 
 std::uint64_t integer_sqrt(UInt128 a) {
   if (a == 0) return 0;
@@ -178,6 +180,12 @@ std::uint64_t integer_sqrt(UInt128 a) {
   return r;
 }
 
+std::optional<std::uint64_t> exact_integer_sqrt(UInt128 a) {
+  const std::uint64_t r = integer_sqrt(a);
+  if (UInt128{r} * r == a) return r;
+  return std::nullopt;
+}
+
 SquareFreeForm square_free_form(UInt128 a) {
   thread_local std::unordered_map<UInt128, SquareFreeForm, Hash128> cache;
   auto it = cache.find(a);
@@ -188,29 +196,29 @@ SquareFreeForm square_free_form(UInt128 a) {
   return form;
 }
 
-LengthSum LengthSum::sqrt_of(UInt128 a) {
-  LengthSum s;
+RootSum RootSum::sqrt_of(UInt128 a) {
+  RootSum s;
   s.add(1, a);
   return s;
 }
 
-LengthSum LengthSum::length(const Point& p, const Point& q) { return sqrt_of(squared_length(p, q)); }
+RootSum RootSum::length(const Point& p, const Point& q) { return sqrt_of(squared_distance(p, q)); }
 
-void LengthSum::add(SInt128 coef, UInt128 radicand) {
+void RootSum::add(Int128 coef, UInt128 radicand) {
   if (coef != 0 && radicand != 0) terms_.push_back({coef, radicand});
 }
 
-LengthSum& LengthSum::operator+=(const LengthSum& other) {
+RootSum& RootSum::operator+=(const RootSum& other) {
   terms_.insert(terms_.end(), other.terms_.begin(), other.terms_.end());
   return *this;
 }
 
-LengthSum& LengthSum::operator-=(const LengthSum& other) {
+RootSum& RootSum::operator-=(const RootSum& other) {
   for (const Term& t : other.terms_) terms_.push_back({-t.coef, t.radicand});
   return *this;
 }
 
-LengthSum& LengthSum::operator*=(SInt128 k) {
+RootSum& RootSum::operator*=(Int128 k) {
   if (k == 0) {
     terms_.clear();
   } else {
@@ -219,24 +227,24 @@ LengthSum& LengthSum::operator*=(SInt128 k) {
   return *this;
 }
 
-double LengthSum::approx() const {
+double RootSum::approx() const {
   double total = 0;
   for (const Term& t : terms_) total += to_double(t.coef) * std::sqrt(static_cast<double>(t.radicand));
   return total;
 }
 
-std::vector<LengthSum::Term> canonical_terms(const std::vector<LengthSum::Term>& terms) {
-  std::vector<LengthSum::Term> out;
+std::vector<RootSum::Term> canonical_terms(const std::vector<RootSum::Term>& terms) {
+  std::vector<RootSum::Term> out;
   out.reserve(terms.size());
-  for (const LengthSum::Term& t : terms) {
+  for (const RootSum::Term& t : terms) {
     if (t.coef == 0 || t.radicand == 0) continue;
     const SquareFreeForm form = square_free_form(t.radicand);
-    out.push_back({t.coef * static_cast<SInt128>(form.s), form.f});
+    out.push_back({t.coef * static_cast<Int128>(form.s), form.f});
   }
-  std::sort(out.begin(), out.end(), [](const LengthSum::Term& a, const LengthSum::Term& b) { return a.radicand < b.radicand; });
+  std::sort(out.begin(), out.end(), [](const RootSum::Term& a, const RootSum::Term& b) { return a.radicand < b.radicand; });
   std::size_t k = 0;
   for (std::size_t i = 0; i < out.size();) {
-    LengthSum::Term merged = out[i];
+    RootSum::Term merged = out[i];
     std::size_t j = i + 1;
     while (j < out.size() && out[j].radicand == merged.radicand) merged.coef += out[j++].coef;
     if (merged.coef != 0) out[k++] = merged;
@@ -246,7 +254,7 @@ std::vector<LengthSum::Term> canonical_terms(const std::vector<LengthSum::Term>&
   return out;
 }
 
-Sign LengthSum::sign() const {
+Sign RootSum::sign() const {
   // (1) Filter: each term c sqrt(a) is computed with relative error below 4u (conversions of c
   // and a, the square root, the product); summing k terms adds at most (k - 1) u times the sum
   // of magnitudes. (k + 8) 2^-52 covers both with a margin, and the rounding of the bound too.
@@ -257,17 +265,20 @@ Sign LengthSum::sign() const {
     magnitude += std::fabs(v);
   }
   const double bound = (static_cast<double>(terms_.size()) + 8) * 2 * kUnit * magnitude;
-  if (total > bound) return Sign::Positive;
-  if (total < -bound) return Sign::Negative;
+  if (total > bound || total < -bound) {
+    detail::count_filtered();
+    return total > 0 ? Sign::Positive : Sign::Negative;
+  }
   // (2) Canonical form; (3) certified fixed point.
+  detail::count_exact();
   const std::vector<Term> canonical = canonical_terms(terms_);
   if (canonical.empty()) return Sign::Zero;
   return sign_of_canonical(canonical);
 }
 
-Sign compare(const LengthSum& a, const LengthSum& b) { return (a - b).sign(); }
+Sign compare(const RootSum& a, const RootSum& b) { return (a - b).sign(); }
 
-std::string LengthSum::to_string() const {
+std::string RootSum::to_string() const {
   const std::vector<Term> canonical = canonical_terms(terms_);
   if (canonical.empty()) return "0";
   std::string s;
@@ -280,44 +291,33 @@ std::string LengthSum::to_string() const {
 
 // ---- Rational coefficients, radicands of any size -------------------------------------------
 
-std::vector<BigTerm> to_big_terms(const LengthSum& sum) {
-  std::vector<BigTerm> out;
-  for (const LengthSum::Term& t : sum.terms()) out.push_back({mpq_class(detail::to_mpz(t.coef)), to_mpz_unsigned(t.radicand)});
+std::vector<RationalRootTerm> to_rational_terms(const RootSum& sum) {
+  std::vector<RationalRootTerm> out;
+  for (const RootSum::Term& t : sum.terms()) out.push_back({mpq_class(detail::to_mpz(t.coef)), to_mpz_unsigned(t.radicand)});
   return out;
 }
 
-BigTerm big_length(const RatPoint& a, const RatPoint& b) {
-  const mpq_class dx = a.x() - b.x(), dy = a.y() - b.y();
-  mpq_class sq = dx * dx + dy * dy;
-  sq.canonicalize();
+RationalRootTerm root_term(const mpq_class& v, const mpq_class& q) {
   // sqrt(n / d) = sqrt(n d) / d.
+  return {q / mpq_class(v.get_den()), mpz_class(v.get_num() * v.get_den())};
+}
+
+RationalRootTerm length_term(const RatPoint& a, const RatPoint& b) {
+  const mpq_class sq = squared_distance(a, b);
   return {mpq_class(1, sq.get_den()), sq.get_num() * sq.get_den()};
 }
 
-Sign sign_of_sum(const std::vector<BigTerm>& terms) {
-  // (1) Filter, as in LengthSum::sign (mpq_get_d and mpz_get_d truncate: relative error < 2u);
-  // skipped when a radicand is beyond the double range.
-  double total = 0, magnitude = 0;
-  bool finite = true;
-  for (const BigTerm& t : terms) {
-    const double r = t.radicand.get_d();
-    const double v = t.coef.get_d() * std::sqrt(r);
-    finite = finite && std::isfinite(v);
-    total += v;
-    magnitude += std::fabs(v);
-  }
-  if (finite) {
-    const double bound = (static_cast<double>(terms.size()) + 12) * 2 * kUnit * magnitude;
-    if (total > bound) return Sign::Positive;
-    if (total < -bound) return Sign::Negative;
-  }
+namespace {
+
+// Steps (2) and (3) of sign_of_root_sum: exact, uncounted.
+Sign exact_sign_of_root_sum(const std::vector<RationalRootTerm>& terms) {
   // (2) Square classes: sqrt(a) = (sqrt(a r) / r) sqrt(r) when a r is a perfect square.
   struct Class {
     mpz_class rep;
     mpq_class coef;
   };
   std::vector<Class> classes;
-  for (const BigTerm& t : terms) {
+  for (const RationalRootTerm& t : terms) {
     if (sgn(t.coef) == 0 || sgn(t.radicand) == 0) continue;
     bool merged = false;
     for (Class& c : classes) {
@@ -352,4 +352,48 @@ Sign sign_of_sum(const std::vector<BigTerm>& terms) {
   }
 }
 
-}  // namespace msum::decompose_detail
+bool double_filter_applies(const mpq_class& v, double d) { return sgn(v) == 0 || (d > 1e-280 && d < 1e280); }
+
+}  // namespace
+
+Sign sign_of_root_sum(const std::vector<RationalRootTerm>& terms) {
+  // (1) Filter, as in RootSum::sign (mpq_get_d and mpz_get_d truncate: relative error < 2u);
+  // skipped when a radicand is beyond the double range.
+  double total = 0, magnitude = 0;
+  bool finite = true;
+  for (const RationalRootTerm& t : terms) {
+    const double r = t.radicand.get_d();
+    const double v = t.coef.get_d() * std::sqrt(r);
+    finite = finite && std::isfinite(v);
+    total += v;
+    magnitude += std::fabs(v);
+  }
+  if (finite) {
+    const double bound = (static_cast<double>(terms.size()) + 12) * 2 * kUnit * magnitude;
+    if (total > bound || total < -bound) {
+      detail::count_filtered();
+      return total > 0 ? Sign::Positive : Sign::Negative;
+    }
+  }
+  detail::count_exact();
+  return exact_sign_of_root_sum(terms);
+}
+
+Sign compare_root_sums(const mpq_class& p, const mpq_class& q, const mpq_class& r, const mpq_class& s) {
+  const double fp = p.get_d(), fq = q.get_d(), fr = r.get_d(), fs = s.get_d();
+  if (double_filter_applies(p, fp) && double_filter_applies(q, fq) && double_filter_applies(r, fr) &&
+      double_filter_applies(s, fs)) {
+    const double a = std::sqrt(fp), b = std::sqrt(fq), c = std::sqrt(fr), d = std::sqrt(fs);
+    const double diff = (a + b) - (c + d);
+    const double bound = 0x1p-45 * (a + b + c + d);
+    if (diff > bound || diff < -bound) {
+      detail::count_filtered();
+      return diff > 0 ? Sign::Positive : Sign::Negative;
+    }
+  }
+  // The four terms' own filter would repeat the one above; go to the exact steps at once.
+  detail::count_exact();
+  return exact_sign_of_root_sum({root_term(p, 1), root_term(q, 1), root_term(r, -1), root_term(s, -1)});
+}
+
+}  // namespace msum

@@ -92,10 +92,17 @@ std::uint32_t next_in_ring(const SupportedRings& rings, std::uint32_t r, std::ui
 // cross the ray from q to the west, half-open in y.
 bool inside_region(const RatPoint& q, const SupportedRings& rings, const std::vector<const RatPoint*>& lines) {
   bool in = false;
+  // Points are filterable here (checked by the caller): an edge whose ends are both certainly
+  // above q, below it or east of it is decided on doubles.
+  const double ylo = down(q.fy()), yhi = up(q.fy()), xhi = up(q.fx());
   for (std::uint32_t r = 0; r + 1 < rings.starts.size(); ++r) {
     for (std::uint32_t k = rings.starts[r]; k < rings.starts[r + 1]; ++k) {
       const SupportedVertex& s = rings.vertices[k];
       const RatPoint& t = rings.vertices[next_in_ring(rings, r, k)].point;
+      const double sy = down(s.point.fy()), ty = down(t.fy());
+      if (sy > yhi && ty > yhi) continue;
+      if (up(s.point.fy()) < ylo && up(t.fy()) < ylo) continue;
+      if (down(s.point.fx()) > xhi && down(t.fx()) > xhi) continue;
       const bool above_s = compare_y(s.point, q) == Sign::Positive, above_t = compare_y(t, q) == Sign::Positive;
       if (above_s == above_t) continue;
       if (s.point.fx() > q.fx() && t.fx() > q.fx() && compare_x(s.point, q) == Sign::Positive &&

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -52,11 +53,26 @@ struct SupportedRings {
 /// (src/arrangement/region_union.cpp); no faces are built. nullopt when a point's double
 /// approximation is unreliable (then use a PlanarMap of both). `cut` receives the number of
 /// vertices and edges of the edges cut (the window near both regions).
+/// A workspace keeps its arrays' storage from call to call (most merges of a union are small,
+/// and allocation was a tenth of their cost); one per thread, freed with it.
 struct CutSize {
   std::size_t vertices = 0, edges = 0;
 };
+class RegionUnionWorkspace {
+ public:
+  RegionUnionWorkspace();
+  ~RegionUnionWorkspace();
+  RegionUnionWorkspace(const RegionUnionWorkspace&) = delete;
+  RegionUnionWorkspace& operator=(const RegionUnionWorkspace&) = delete;
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 std::optional<SupportedRings> unite_regions(const SupportedRings& a, const SupportedRings& b,
-                                            const std::vector<const RatPoint*>& line_points, CutSize* cut = nullptr);
+                                            const std::vector<const RatPoint*>& line_points, CutSize* cut = nullptr,
+                                            RegionUnionWorkspace* workspace = nullptr);
 
 /// Where a point lies in a planar map.
 struct MapLocation {

@@ -136,9 +136,8 @@ struct Ray {
   const RatPoint *d0, *d1;
 };
 
-// One merge. An object is reused from merge to merge on its thread (unite_regions), so that its
-// arrays keep their storage: most merges of a union are small, and allocation was a tenth of
-// their cost.
+// One merge; reused from merge to merge through a RegionUnionWorkspace, so that its arrays keep
+// their storage.
 class RegionUnion {
  public:
   std::optional<SupportedRings> run(const SupportedRings& a, const SupportedRings& b,
@@ -159,13 +158,9 @@ class RegionUnion {
     for (std::uint32_t side = 0; side < 2; ++side) classify(side);
     collect_kept_edges();
     collect_runs();
-    return chain();
-  }
-
-  // The arrays' storage is kept only up to this many elements (the largest merges release it).
-  void release_if_large() {
-    constexpr std::size_t kKeep = std::size_t{1} << 16;
-    if (segments_.capacity() > kKeep || incident_.capacity() > kKeep || boxes_.capacity() > kKeep) *this = RegionUnion();
+    SupportedRings out = chain();
+    split_ = {};  // its points are in `out` now; not kept for the next merge
+    return out;
   }
 
  private:
@@ -503,12 +498,18 @@ class RegionUnion {
 
 }  // namespace
 
+struct RegionUnionWorkspace::Impl {
+  RegionUnion merge;
+};
+RegionUnionWorkspace::RegionUnionWorkspace() : impl_(std::make_unique<Impl>()) {}
+RegionUnionWorkspace::~RegionUnionWorkspace() = default;
+
 std::optional<SupportedRings> unite_regions(const SupportedRings& a, const SupportedRings& b,
-                                            const std::vector<const RatPoint*>& line_points, CutSize* cut) {
-  thread_local RegionUnion merge;
-  std::optional<SupportedRings> out = merge.run(a, b, line_points, cut);
-  merge.release_if_large();
-  return out;
+                                            const std::vector<const RatPoint*>& line_points, CutSize* cut,
+                                            RegionUnionWorkspace* workspace) {
+  if (workspace) return workspace->impl().merge.run(a, b, line_points, cut);
+  RegionUnion merge;
+  return merge.run(a, b, line_points, cut);
 }
 
 }  // namespace msum

@@ -122,9 +122,10 @@ Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLi
   return read_boundary(map, parts);
 }
 
-Boundary unite_two(const Boundary& a, const Boundary& b, const SumLines& lines, ArrangementSize* size) {
+Boundary unite_two(const Boundary& a, const Boundary& b, const SumLines& lines, ArrangementSize* size,
+                   RegionUnionWorkspace* workspace) {
   CutSize cut;
-  std::optional<SupportedRings> rings = unite_regions(a.rings, b.rings, lines.points, &cut);
+  std::optional<SupportedRings> rings = unite_regions(a.rings, b.rings, lines.points, &cut, workspace);
   if (!rings) return merge_boundaries({&a, &b}, lines, size);
   if (size) *size = {cut.vertices, cut.edges, 0};
   Boundary out;

@@ -39,7 +39,8 @@ Boundary merge_boundaries(const std::vector<const Boundary*>& parts, const SumLi
 /// The boundary of the union of two regions by edge classification (unite_regions: no faces
 /// built; a planar map only if a point's approximation is unreliable). Reports the size of the
 /// part that was cut (faces: 0) or of the map.
-Boundary unite_two(const Boundary& a, const Boundary& b, const SumLines& lines, ArrangementSize* size);
+Boundary unite_two(const Boundary& a, const Boundary& b, const SumLines& lines, ArrangementSize* size,
+                   RegionUnionWorkspace* workspace);
 
 /// The region bounded by a boundary as canonical polygons with holes (via the planar map's faces).
 std::vector<RatPolygonWithHoles> boundary_polygons(const Boundary& boundary, const SumLines& lines);

@@ -31,6 +31,7 @@ struct MergeStats {
   detail::ArrangementSize largest;
   std::size_t merges = 0;
   Stage* stage = nullptr;
+  RegionUnionWorkspace workspace;  // the merges' arrays, reused from merge to merge
   std::size_t total = 0;  // merges to come when known (incremental), else 0
   void note(const detail::ArrangementSize& s) {
     if (s.vertices > largest.vertices) largest = s;
@@ -49,7 +50,7 @@ Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats
   }
   detail::ArrangementSize size;
   ms.starting();
-  Boundary out = detail::unite_two(a, b, lines, &size);
+  Boundary out = detail::unite_two(a, b, lines, &size, &ms.workspace);
   ms.note(size);
   return out;
 }
@@ -78,10 +79,13 @@ std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPi
   if (pieces.empty()) return {};
   const detail::SumLines lines(pieces);
   Stage stage("merging boundaries", "merge");
-  MergeStats ms;
-  ms.stage = &stage;
-  const Boundary boundary = unite(pieces, lines, 0, pieces.size(), ms);
-  fill_stats(stats, pieces, ms);
+  Boundary boundary;
+  {
+    MergeStats ms;
+    ms.stage = &stage;
+    boundary = unite(pieces, lines, 0, pieces.size(), ms);
+    fill_stats(stats, pieces, ms);
+  }  // the merges' workspace is freed before the final map is built
   return detail::boundary_polygons(boundary, lines);
 }
 
@@ -94,13 +98,15 @@ std::vector<RatPolygonWithHoles> union_incremental(const std::vector<ConvexPiece
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
   const detail::SumLines lines(pieces);
   Stage stage("adding pieces", "piece");
-  MergeStats ms;
   Boundary current = detail::piece_boundary(lines, pieces, order[0]);
-  for (std::size_t k = 1; k < order.size(); ++k) {
-    stage.at(k + 1, order.size());
-    current = merge(std::move(current), detail::piece_boundary(lines, pieces, order[k]), lines, ms);
+  {
+    MergeStats ms;
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      stage.at(k + 1, order.size());
+      current = merge(std::move(current), detail::piece_boundary(lines, pieces, order[k]), lines, ms);
+    }
+    fill_stats(stats, pieces, ms);
   }
-  fill_stats(stats, pieces, ms);
   return detail::boundary_polygons(current, lines);
 }
 

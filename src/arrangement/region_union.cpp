@@ -417,6 +417,23 @@ class RegionUnion {
     return meets_box && inside_region(rings.vertices[rings.starts[r]].point, *parts_[1 - side], *lines_);
   }
 
+  // At least as many vertices as the result has: one per kept edge, the runs' and the untouched rings'.
+  std::size_t output_bound() const {
+    std::size_t n = 0;
+    for (const Element& el : elements_) {
+      if (el.first == kNone) {
+        ++n;
+      } else {
+        const SupportedRings& rings = *parts_[el.side];
+        n += el.end > el.first ? el.end - el.first : el.end + rings.starts[el.ring + 1] - rings.starts[el.ring] - el.first;
+      }
+    }
+    for (std::uint32_t side = 0; side < 2; ++side) {
+      for (std::uint32_t r : untouched_[side]) n += parts_[side]->starts[r + 1] - parts_[side]->starts[r];
+    }
+    return n;
+  }
+
   // Are kept edges `in` then `out` collinear across their common vertex?
   bool straight(const Element& in, const Element& out) const {
     if (in.first != kNone || out.first != kNone) return false;
@@ -426,6 +443,7 @@ class RegionUnion {
 
   SupportedRings chain() {
     SupportedRings out;
+    out.vertices.reserve(output_bound());  // no doubling: the largest merges set the peak memory
     const std::size_t nv = split_.vertices.size();
     std::vector<std::uint32_t>&out_first = out_first_, &out_list = out_list_, &cursor = cursor_, &ring = ring_;
     out_first.assign(nv + 1, 0);

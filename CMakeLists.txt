@@ -18,6 +18,12 @@ option(MSUM_BUILD_TESTS "Build the unit and property tests" ON)
 option(MSUM_BUILD_CLI "Build the msum command-line tool" ON)
 option(MSUM_BUILD_BENCH "Build the Google Benchmark suite" OFF)
 option(MSUM_CGAL_ORACLE "Build the CGAL differential test and comparison bench (test-only)" OFF)
+# libFuzzer binaries of tests/fuzz (clang only); compile everything with -fsanitize=fuzzer-no-link
+# (and the sanitizers wanted) in CMAKE_CXX_FLAGS, as scripts/test.sh does.
+option(MSUM_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(MSUM_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "MSUM_BUILD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -70,6 +76,9 @@ endif()
 if(MSUM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MSUM_BUILD_TESTS OR MSUM_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(MSUM_BUILD_BENCH)

@@ -3,14 +3,43 @@
 #pragma once
 
 #include <optional>
-#include <source_location>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <variant>
+#include <version>
+#if defined(__cpp_lib_source_location)
+#include <source_location>
+#endif
 
 namespace msum {
+
+#if defined(__cpp_lib_source_location)
+using SourceLocation = std::source_location;
+#else
+/// Where an InternalError was raised, for compilers whose standard library lacks
+/// std::source_location: clang 14 with libstdc++ 12 (Debian 12's clang, which builds the fuzz
+/// targets) has no __builtin_source_location, but has the three builtins used here.
+struct SourceLocation {
+  static constexpr SourceLocation current(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE(),
+                                          const char* function = __builtin_FUNCTION()) noexcept {
+    SourceLocation where;
+    where.file_ = file;
+    where.line_ = line;
+    where.function_ = function;
+    return where;
+  }
+  constexpr const char* file_name() const noexcept { return file_; }
+  constexpr unsigned line() const noexcept { return line_; }
+  constexpr const char* function_name() const noexcept { return function_; }
+
+ private:
+  const char* file_ = "";
+  unsigned line_ = 0;
+  const char* function_ = "";
+};
+#endif
 
 /// What is wrong with an input. The CLI maps each code to an exit status (DESIGN.md):
 /// Syntax..HoleCrossing -> 3 (invalid input), OutOfRange and Inexact -> 4 (outside the exact range),
@@ -52,7 +81,7 @@ struct Error {
 class InternalError : public std::logic_error {
  public:
   explicit InternalError(const std::string& what,
-                         std::source_location where = std::source_location::current());
+                         SourceLocation where = SourceLocation::current());
 };
 
 /// Thrown where a Result cannot be returned (deep inside a pipeline) to carry an input Error out.

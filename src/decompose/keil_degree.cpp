@@ -297,7 +297,8 @@ class MinDegreeSquares {
         std::sort(tails.begin(), tails.end(), [](const Tail& s, const Tail& t) { return s.cost < t.cost; });
         const int b = d == j ? x : before_j;
         const Cost floor = objective_floor(k, i, j, 4, 0, 0);  // the bound without this path's own terms
-        auto offer = [&](const Path& head, int a) {
+        // i and j by init-capture: clang 14 cannot capture structured bindings (P1091, clang 16).
+        auto offer = [&, i = i, j = j](const Path& head, int a) {
           for (const Tail& t : tails) {
             if (head.cost + t.cost + floor > bound_) break;  // and so for every later tail
             const Cost cost = head.cost + t.cost + square(2 + head.q + t.p);

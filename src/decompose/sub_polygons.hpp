@@ -110,7 +110,8 @@ inline std::vector<Diagonal> naive_triangulation_of(const SubPolygons& sub) {
     stack.pop_back();
     if (j == i + 1) continue;
     std::size_t apex = n;
-    sub.for_each_apex(i, j, [&](std::size_t k) {
+    // i and j by init-capture: clang 14 cannot capture structured bindings (P1091, clang 16).
+    sub.for_each_apex(i, j, [&, i = i, j = j](std::size_t k) {
       const auto off_middle = [&](std::size_t x) { return 2 * x > i + j ? 2 * x - (i + j) : (i + j) - 2 * x; };
       if (apex == n || off_middle(k) < off_middle(apex)) apex = k;
     });

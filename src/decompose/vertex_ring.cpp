@@ -153,7 +153,8 @@ std::vector<VertexRing> make_vertex_rings(const PolygonWithHoles& polygon) {
     for (std::size_t r = 0; r < rings.size(); ++r) {
       if (components.find(r) == joined) candidates.insert(candidates.end(), rings[r].begin(), rings[r].end());
     }
-    std::sort(candidates.begin(), candidates.end(), [&](const Point& a, const Point& b) {
+    // h by init-capture: clang 14 cannot capture structured bindings (P1091, clang 16).
+    std::sort(candidates.begin(), candidates.end(), [&, h = h](const Point& a, const Point& b) {
       const Int128 da = grid_squared_distance(h, a), db = grid_squared_distance(h, b);
       return da != db ? da < db : a < b;
     });

@@ -17,11 +17,14 @@ struct Node {
   enum class Kind { Null, Bool, Number, String, Array, Object } kind = Kind::Null;
   std::string text;  // a number's source text, or a string's value
   std::vector<Node> items;                          // Array
-  std::vector<std::pair<std::string, Node>> members;  // Object
+  // Object: keys[i] names values[i]. Two vectors, not one of std::pair<std::string, Node>: a pair
+  // of an incomplete type is not allowed (clang 14 with libstdc++ 12 rejects it), a vector is.
+  std::vector<std::string> keys;
+  std::vector<Node> values;
 
   const Node* member(std::string_view key) const {
-    for (const auto& [k, v] : members) {
-      if (k == key) return &v;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (keys[i] == key) return &values[i];
     }
     return nullptr;
   }
@@ -75,8 +78,9 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
       top->items.emplace_back();
       return &top->items.back();
     }
-    top->members.emplace_back(key_, Node{});
-    return &top->members.back().second;
+    top->keys.push_back(key_);
+    top->values.emplace_back();
+    return &top->values.back();
   }
   bool add(Node::Kind kind, std::string text) {
     Node* n = place();

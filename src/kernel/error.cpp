@@ -43,7 +43,7 @@ std::string Error::describe() const {
   return out + message;
 }
 
-InternalError::InternalError(const std::string& what, std::source_location where)
+InternalError::InternalError(const std::string& what, SourceLocation where)
     : std::logic_error(what + " (" + where.file_name() + ":" + std::to_string(where.line()) + " in " +
                        where.function_name() + "; this is a bug in msum)") {}
 

@@ -6,6 +6,7 @@
 // file). With a selector K ("FILE:K") the file is read as simple polygons written back to back
 // (CGAL's benchmark files hold P then Q) and the K-th is taken. msum's own output (write_dat:
 // the polygon count, then each polygon with its hole count) is recognised as well.
+#include <algorithm>
 #include <cctype>
 #include <optional>
 #include <vector>
@@ -218,8 +219,24 @@ Result<ParsedInput> read_dat(std::string_view text, const std::string& file, int
     cgal_error = read_error(file, message);
   }
   if (!cgal_error && list) {
-    return read_error(file, "ambiguous: the file reads both as one polygon with holes (CGAL's layout) and as a count "
-                            "of polygons followed by them (msum's output)");
+    // Both parse. A ring of fewer than three vertices fails validation whatever its coordinates
+    // (EmptyRing or TooFewVertices), so a reading with one is not what the file means: msum's
+    // output of K polygons reads in CGAL's layout as an outer ring of K vertices, and was refused
+    // when the rest happened to parse (tests/fuzz/regress/read_*/dat-output-*). Only a file that
+    // could be valid both ways is refused rather than guessed.
+    const auto possible = [](const std::vector<RatRing>& polygon) {
+      return std::all_of(polygon.begin(), polygon.end(), [](const RatRing& r) { return r.size() >= 3; });
+    };
+    const bool cgal_possible = possible(rings.value());
+    const bool list_possible = std::all_of(list.value().begin(), list.value().end(), possible);
+    if (cgal_possible == list_possible) {
+      return read_error(file, "ambiguous: the file reads both as one polygon with holes (CGAL's layout) and as a "
+                              "count of polygons followed by them (msum's output)");
+    }
+    if (!cgal_possible) {
+      out.polygons = std::move(list).value();
+      return out;
+    }
   }
   if (!cgal_error) {
     out.polygons.push_back(std::move(rings).value());

@@ -157,6 +157,17 @@ TEST(ReadDat, ReadsMsumOwnOutputWithAPolygonCount) {
   }
 }
 
+// Found by tests/fuzz/read_wkt: "2" then two triangles also parses in CGAL's layout (an outer ring
+// of 2 vertices and holes), which was refused as ambiguous; a ring of 2 vertices is never valid.
+TEST(ReadDat, TwoPolygonOutputIsNotAmbiguous) {
+  std::vector<RatPolygonWithHoles> set{{to_rat_ring({{0, 8}, {1, 5}, {5, 0}}), {}},
+                                       {to_rat_ring({{1, 2}, {2, 0}, {3, 2}}), {}}};
+  Result<ParsedInput> in = parse_polygon_text(write_dat(set), ".dat");
+  ASSERT_TRUE(in.ok()) << in.error().describe();
+  ASSERT_EQ(in.value().polygons.size(), 2u);
+  EXPECT_EQ(in.value().polygons[1][0], set[1].outer);
+}
+
 TEST(ReadDat, EmptyOuterRingIsEmptyRingNotACrash) {
   Error e = load_error(kData + "/bad/empty-outer-ring.dat");
   EXPECT_EQ(e.code, ErrorCode::EmptyRing);

@@ -25,7 +25,8 @@ void run(fuzz::Bytes& in) {
   Result<PolygonWithHoles> grid = PolygonWithHoles::from_rings(rings);
   Result<RatPolygonWithHoles> exact = from_rat_rings(rat_rings);
   if (!in_range(rings)) {
-    MSUM_FUZZ_CHECK(!grid && grid.error().code == ErrorCode::OutOfRange, "a coordinate beyond kMaxAbsCoord was accepted");
+    // Another defect may be reported first (an empty ring before it, say), but never success.
+    MSUM_FUZZ_CHECK(!grid, "a coordinate beyond kMaxAbsCoord was accepted");
     return;
   }
   // The same checks, codes and messages (polygon.hpp, from_rat_rings).

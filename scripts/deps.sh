@@ -3,7 +3,15 @@
 # Installs the Debian packages msum's build and tests need, skipping those already present.
 set -euo pipefail
 packages=(cmake g++ make libgmp-dev libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev ccache)
-if [[ "${1:-}" == "--with-cgal" ]]; then packages+=(libcgal-dev); fi
+# --with-cgal: the CGAL oracle's headers; --with-fuzz: clang and its sanitizer and libFuzzer
+# runtimes (scripts/test.sh's ASan+UBSan build and scripts/fuzz.sh).
+for option in "$@"; do
+  case "$option" in
+    --with-cgal) packages+=(libcgal-dev) ;;
+    --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "deps.sh: unknown option $option (expected --with-cgal, --with-fuzz)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

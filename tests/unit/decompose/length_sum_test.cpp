@@ -112,7 +112,10 @@ TEST(LengthSumCompare, RandomTwoTermSumsAgainstSquaring) {
     // d close to (sqrt a + sqrt b - sqrt c)^2, so the sums nearly tie; sometimes exactly.
     const long double t = std::sqrt(static_cast<long double>(a)) + std::sqrt(static_cast<long double>(b)) -
                           std::sqrt(static_cast<long double>(c));
-    std::uint64_t d = t > 0 ? static_cast<std::uint64_t>(t * t) + (rng() % 3) - 1 : rng() & mask;
+    // t * t reaches 2^65; converting that to uint64 is undefined (UBSan in scripts/test.sh), so
+    // such a d is drawn like the others.
+    const bool fits = t > 0 && t * t < 0x1p64L;
+    std::uint64_t d = fits ? static_cast<std::uint64_t>(t * t) + (rng() % 3) - 1 : rng() & mask;
     if (iter % 10 == 0) {  // exact ties: k sqrt(s) + m sqrt(s) = (k + m) sqrt(s) + 0
       const std::uint64_t s = (rng() & 0xFFFFFFF) + 1, k = 1 + rng() % 1000, m = 1 + rng() % 1000;
       a = s * k * k;

@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // Union of convex pieces by divide and conquer (paper Section 2, Remark 1) and incrementally.
 //
-// Divide and conquer: unite the two halves of the piece list recursively and merge their
-// boundaries; intersections inside either half's union are never built. A merge cuts and
-// classifies only the edges near the other half (unite_regions, region_union.cpp): no faces,
-// and edges far from the other half pass through untouched. Binary merges down to single
-// pieces cost less than one planar map per group of 2, 4 or 8 pieces (measured: fewer
-// instructions on every CGAL bench pair but comb). The pipeline lists the sums P_i + Q_j with
-// j varying fastest, so neighbours in the list overlap and share edges (a Hilbert order, and
-// kd orders of the sums or of the P pieces, were tried and cost more on most bench pairs).
+// Divide and conquer: consecutive sums are first folded into groups (each sum merged into the
+// running group while the group's boundary has at most kGroupVertices vertices), then the groups
+// are united by halves; intersections inside a group's or a half's union are never built twice.
+// A merge cuts and classifies only the edges near the other part (unite_regions,
+// region_union.cpp): no faces, and edges far from it pass through untouched. The pipeline lists
+// the sums P_i + Q_j with j varying fastest, so neighbours in the list overlap and share edges,
+// and a sum inserted into its group touches the group only near its own edges. Measured
+// (instructions of the union stage, bench/union_instructions.sh): groups of at most 192 vertices
+// cost 0.36-1.12 (median 0.82) of halves all the way down to single sums on the bench pairs,
+// and halves all the way down cost less than one planar map per group of 2, 4 or 8 sums.
+// A Hilbert order, and kd orders of the sums or of the P pieces, cost more on most bench pairs.
 // Incremental: add pieces one at a time to the running union, in a seeded random order (the
 // paper's incremental union algorithm), by the same merge: each insertion cuts only the edges
 // of the running union near the new piece. Edges keep their convex-sum lines throughout.
@@ -55,11 +58,33 @@ Boundary merge(Boundary a, Boundary b, const detail::SumLines& lines, MergeStats
   return out;
 }
 
-Boundary unite(const std::vector<ConvexPiece>& pieces, const detail::SumLines& lines, std::size_t lo, std::size_t hi,
+// Unites parts[lo, hi) by halves.
+Boundary unite(std::vector<Boundary>& parts, const detail::SumLines& lines, std::size_t lo, std::size_t hi,
                MergeStats& ms) {
-  if (hi - lo == 1) return detail::piece_boundary(lines, pieces, lo);  // a convex sum is its own boundary
+  if (hi - lo == 1) return std::move(parts[lo]);
   const std::size_t mid = lo + (hi - lo) / 2;
-  return merge(unite(pieces, lines, lo, mid, ms), unite(pieces, lines, mid, hi, ms), lines, ms);
+  return merge(unite(parts, lines, lo, mid, ms), unite(parts, lines, mid, hi, ms), lines, ms);
+}
+
+// A group takes the next sum while its boundary has at most this many vertices: an insertion
+// copies the group's boundary, so this bounds the cost of each one.
+constexpr std::size_t kGroupVertices = 192;
+
+// Consecutive sums folded into groups, one sum at a time (each cuts only the group's edges near
+// it), then the groups united by halves.
+Boundary unite_sums(const std::vector<ConvexPiece>& pieces, const detail::SumLines& lines, MergeStats& ms) {
+  std::vector<Boundary> groups;
+  Boundary group = detail::piece_boundary(lines, pieces, 0);
+  for (std::size_t k = 1; k < pieces.size(); ++k) {
+    if (group.rings.vertices.size() > kGroupVertices) {
+      groups.push_back(std::move(group));
+      group = detail::piece_boundary(lines, pieces, k);
+    } else {
+      group = merge(std::move(group), detail::piece_boundary(lines, pieces, k), lines, ms);
+    }
+  }
+  groups.push_back(std::move(group));
+  return unite(groups, lines, 0, groups.size(), ms);
 }
 
 void fill_stats(SumStats* stats, const std::vector<ConvexPiece>& pieces, const MergeStats& ms) {
@@ -83,7 +108,7 @@ std::vector<RatPolygonWithHoles> union_divide_conquer(const std::vector<ConvexPi
   {
     MergeStats ms;
     ms.stage = &stage;
-    boundary = unite(pieces, lines, 0, pieces.size(), ms);
+    boundary = unite_sums(pieces, lines, ms);
     fill_stats(stats, pieces, ms);
   }  // the merges' workspace is freed before the final map is built
   return detail::boundary_polygons(boundary, lines);

@@ -428,6 +428,34 @@ std::vector<Ring> generate(Family family, int size, std::uint64_t seed, Coord sc
   throw InternalError("unknown family");
 }
 
+namespace {
+template <class P, class Less>
+std::vector<P> monotone_chain(std::vector<P> pts, Less less) {
+  std::sort(pts.begin(), pts.end(), less);
+  pts.erase(std::unique(pts.begin(), pts.end(), [&](const P& a, const P& b) { return !less(a, b) && !less(b, a); }),
+            pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<P> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) != Sign::Positive) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) != Sign::Positive) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+}  // namespace
+
+Ring convex_hull(std::vector<Point> points) {
+  return monotone_chain(std::move(points), [](const Point& a, const Point& b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+}
+
+RatRing convex_hull(std::vector<RatPoint> points) { return monotone_chain(std::move(points), RatPointLess{}); }
+
 std::size_t vertex_count(const std::vector<Ring>& rings) {
   std::size_t n = 0;
   for (const Ring& r : rings) n += r.size();

@@ -87,6 +87,12 @@ bool has_holes(Family family);
 std::vector<Ring> generate(Family family, int size, std::uint64_t seed, Coord scale = kDefaultScale,
                            std::uint64_t* seed_used = nullptr);
 
+/// The convex hull of the points, counter-clockwise, without collinear vertices (Andrew's monotone
+/// chain, written here to generate and check test polygons); fewer than 3 distinct points are
+/// returned as they are, sorted.
+Ring convex_hull(std::vector<Point> points);
+RatRing convex_hull(std::vector<RatPoint> points);
+
 /// Total vertex count of a list of rings.
 std::size_t vertex_count(const std::vector<Ring>& rings);
 /// Validates with PolygonWithHoles::from_rings and wraps the polygon in a set (throws InputError

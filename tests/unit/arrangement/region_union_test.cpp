@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "msum/arrangement.hpp"
+#include "support/generators.hpp"
 #include "unit/kernel/kernel_test_util.hpp"
 
 namespace msum {
@@ -153,20 +154,7 @@ Ring random_convex(std::mt19937_64& rng, Coord size) {
   std::uniform_int_distribution<Coord> c(0, size);
   const int n = 3 + static_cast<int>(rng() % 5);
   for (int i = 0; i < n; ++i) pts.push_back({c(rng), c(rng)});
-  std::sort(pts.begin(), pts.end(), [](Point a, Point b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
-  pts.erase(std::unique(pts.begin(), pts.end(), [](Point a, Point b) { return a.x == b.x && a.y == b.y; }), pts.end());
-  Ring hull(2 * pts.size() + 1);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(hull[k - 2], hull[k - 1], pts[i]) != Sign::Positive) --k;
-    hull[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(hull[k - 2], hull[k - 1], pts[i]) != Sign::Positive) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k > 0 ? k - 1 : 0);
-  return hull;
+  return gen::convex_hull(std::move(pts));
 }
 
 TEST(RegionUnion, RandomFoldsMatchOneMap) {

@@ -12,6 +12,7 @@
 
 #include "arrangement/sweep_pairs.hpp"
 #include "msum/kernel.hpp"
+#include "support/generators.hpp"
 #include "unit/kernel/kernel_test_util.hpp"
 
 namespace msum::detail {
@@ -323,25 +324,6 @@ TEST(SweepPairs, FansThroughOnePointMatchBruteForce) {
   }
 }
 
-/// The convex hull of the points, counter-clockwise (Andrew's monotone chain), written here
-/// to generate test polygons.
-std::vector<Point> convex_hull(std::vector<Point> pts) {
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<Point> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) != Sign::Positive) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) != Sign::Positive) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 TEST(SweepPairs, ConvexPolygonBoundariesMatchBruteForce) {
   // Several random convex polygons; their edges share ends (consecutive edges, indices shared
@@ -354,7 +336,7 @@ TEST(SweepPairs, ConvexPolygonBoundariesMatchBruteForce) {
     for (int poly = 0; poly < 4; ++poly) {
       std::vector<Point> pts;
       for (int i = 0; i < 12; ++i) pts.push_back({uniform(rng, 0, g), uniform(rng, 0, g)});
-      const std::vector<Point> hull = convex_hull(pts);
+      const std::vector<Point> hull = gen::convex_hull(pts);
       if (hull.size() < 3) continue;
       const auto base = static_cast<std::uint32_t>(in.points.size());
       for (const Point& p : hull) in.points.emplace_back(p);

@@ -6,29 +6,14 @@
 #include <random>
 
 #include "msum/sum.hpp"
+#include "support/generators.hpp"
 
 namespace msum {
 namespace {
 
-// Independent oracle: Andrew's monotone chain on exact points, strictly convex, CCW, starting
+// Independent oracle: Andrew's monotone chain on exact points (tests/support), strictly convex, CCW, starting
 // at the lexicographically smallest vertex.
-RatRing hull(std::vector<RatPoint> pts) {
-  std::sort(pts.begin(), pts.end(), RatPointLess{});
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  RatRing h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) != Sign::Positive) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) != Sign::Positive) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
+RatRing hull(std::vector<RatPoint> pts) { return gen::convex_hull(std::move(pts)); }
 
 RatRing random_convex(std::mt19937_64& rng, int n, int range, bool rational) {
   std::uniform_int_distribution<int> c(-range, range);

@@ -81,18 +81,22 @@ TEST(Budget, ZeroTimeoutTripsAtTheFirstStageOfTheSum) {
   EXPECT_EQ(active_budget(), nullptr) << "the call's BudgetScope ended";
 }
 
-TEST(Budget, OneMillisecondStopsABigSumInsideAStage) {
+TEST(Budget, ShortTimeoutStopsABigSumInsideAStage) {
+  // The inputs first: built inside the timed call, they used up a 1 ms limit before the sum's
+  // first inner stage started (under ASan on a loaded machine). 20 ms leaves room for the
+  // thread being descheduled before that stage; the sum takes seconds.
+  const BigPair& in = big();
   Limits limits;
-  limits.timeout = 1ms;
+  limits.timeout = 20ms;
   Budget budget(limits);
   SumOptions options;
   options.budget = &budget;
   options.union_method = UnionMethod::Arrangement;  // seconds of work on this pair
-  const LimitExceeded e = expect_limit([&] { (void)minkowski_sum(big().ps, big().qs, options); });
+  const LimitExceeded e = expect_limit([&] { (void)minkowski_sum(in.ps, in.qs, options); });
   EXPECT_EQ(e.kind(), LimitKind::Time);
   // Inside one of the pipeline's stages, whichever the clock reached.
   EXPECT_TRUE(starts_with(e.stage(), "computing P + Q: ")) << e.stage();
-  EXPECT_TRUE(starts_with(e.what(), "time limit of 0.001 s reached (")) << e.what();
+  EXPECT_TRUE(starts_with(e.what(), "time limit of 0.02 s reached (")) << e.what();
 }
 
 TEST(Budget, TinyMemoryLimitTripsWithTheProcessFigure) {

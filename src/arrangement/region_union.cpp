@@ -25,9 +25,10 @@
 //     is outside when no edge meets B's box, else by one parity test.
 //  3. Chain the kept edges and the kept runs into closed rings, joining collinear pieces across
 //     vertices that no other kept edge touches.
-// Every test is an exact predicate. Cost: sorting the boxes near the other region, the split of
-// the c edges cut (O((c + I) log c) with I crossings), linear work, and one O(|B|) parity test
-// per group that touches B nowhere.
+// Every test is an exact predicate. Cost: sorting the w boxes near the other region and scanning
+// their pairs that overlap in x (at most 64 w + 1024 steps, then every one of them is cut), the
+// split of the c edges cut (split_segments: box scan or sweep), linear work, and one O(|B|)
+// parity test per group that touches B nowhere.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -220,14 +221,23 @@ class RegionUnion {
       }
     }
     std::sort(boxes.begin(), boxes.end(), [](const EdgeBox& a, const EdgeBox& b) { return a.xlo < b.xlo; });
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
+    // The scan costs one step per pair of boxes overlapping in x: quadratic for many long edges.
+    // Past 64 steps per box it stops and cuts every edge near the other region's box instead
+    // (the split then picks its own pair search: split_segments.cpp, use_sweep).
+    const std::size_t budget = 64 * boxes.size() + 1024;
+    std::size_t steps = 0;
+    for (std::size_t i = 0; i < boxes.size() && steps <= budget; ++i) {
       const EdgeBox& e = boxes[i];
       for (std::size_t j = i + 1; j < boxes.size() && boxes[j].xlo <= e.xhi; ++j) {
+        ++steps;
         const EdgeBox& f = boxes[j];
         if (f.side == e.side || f.ylo > e.yhi || f.yhi < e.ylo) continue;
         cut_[e.side][e.k] = 1;
         cut_[f.side][f.k] = 1;
       }
+    }
+    if (steps > budget) {
+      for (const EdgeBox& e : boxes) cut_[e.side][e.k] = 1;
     }
     std::vector<RatPoint> pool;
     for (std::uint32_t side = 0; side < 2; ++side) {

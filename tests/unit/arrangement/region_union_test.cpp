@@ -147,6 +147,18 @@ TEST(RegionUnion, FarApartRegionsPassThroughUntouched) {
   expect_union({rect(0, 0, 2, 2), rect(100, 0, 102, 2)}, {rect(50, 50, 52, 52)});
 }
 
+TEST(RegionUnion, ManyLongEdgesOverlappingInX) {
+  // Every horizontal edge spans most of the x range, so the scan for edges near the other part
+  // exceeds its step budget and cuts every edge near the other region's box instead.
+  std::vector<Ring> a, b;
+  for (Coord i = 0; i < 60; ++i) {
+    a.push_back(rect(0, 4 * i, 1000, 4 * i + 1));
+    b.push_back(rect(500, 4 * i + 2, 1500, 4 * i + 3));
+  }
+  b.push_back(rect(700, -1, 710, 4 * 60));  // a bar across all of them: crossings and T-junctions
+  expect_union(a, b);
+}
+
 // Random convex polygons on a small grid (shared edges, collinear runs, touching corners are
 // common), united one at a time and in two folds, against one map of all of them.
 Ring random_convex(std::mt19937_64& rng, Coord size) {

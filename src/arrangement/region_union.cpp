@@ -190,6 +190,7 @@ class RegionUnion {
     double xlo, xhi, ylo, yhi;
     std::uint32_t side, k;
   };
+  static constexpr std::size_t kFewBoxes = 16;  // below this on one side, pairs are tested directly
   std::vector<EdgeBox> boxes_;
   UnionFind groups_;
   std::vector<std::int8_t> status_;
@@ -220,6 +221,23 @@ class RegionUnion {
         }
       }
     }
+    const auto first_of_b = static_cast<std::size_t>(
+        std::find_if(boxes.begin(), boxes.end(), [](const EdgeBox& e) { return e.side == 1; }) - boxes.begin());
+    const std::size_t small = std::min(first_of_b, boxes.size() - first_of_b);
+    if (small <= kFewBoxes) {
+      // One side has few edges here (a sum inserted into a group): test them against every box
+      // of the other side, without sorting.
+      for (std::size_t i = 0; i < first_of_b; ++i) {
+        for (std::size_t j = first_of_b; j < boxes.size(); ++j) {
+          const EdgeBox &e = boxes[i], &f = boxes[j];
+          if (f.xlo > e.xhi || f.xhi < e.xlo || f.ylo > e.yhi || f.yhi < e.ylo) continue;
+          cut_[0][e.k] = 1;
+          cut_[1][f.k] = 1;
+        }
+      }
+      cut_edges();
+      return;
+    }
     std::sort(boxes.begin(), boxes.end(), [](const EdgeBox& a, const EdgeBox& b) { return a.xlo < b.xlo; });
     // The scan costs one step per pair of boxes overlapping in x: quadratic for many long edges.
     // Past 64 steps per box it stops and cuts every edge near the other region's box instead
@@ -239,6 +257,11 @@ class RegionUnion {
     if (steps > budget) {
       for (const EdgeBox& e : boxes) cut_[e.side][e.k] = 1;
     }
+    cut_edges();
+  }
+
+  // Cuts the marked edges at their crossings (split_segments).
+  void cut_edges() {
     std::vector<RatPoint> pool;
     for (std::uint32_t side = 0; side < 2; ++side) {
       const SupportedRings& rings = *parts_[side];

@@ -9,17 +9,8 @@
 
 namespace msum {
 
-namespace {
-
-}  // namespace
-
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options) {
-  if (options.method == SumMethod::ReducedConvolution || options.method == SumMethod::FullConvolution) {
-    Error e;
-    e.code = ErrorCode::Unsupported;
-    e.message = "the convolution methods are not implemented yet; use --method decomposition";
-    return e;
-  }
+  if (std::optional<Error> e = detail::unsupported_method(options)) return *e;
   SumResult result;
   SumStats& stats = result.stats;
   KernelCounters counters;

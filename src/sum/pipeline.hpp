@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <vector>
 
 #include "msum/sum.hpp"
@@ -12,6 +13,9 @@ namespace msum::detail {
 inline double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
+
+/// The Unsupported error for a method neither path implements yet (the convolutions), else none.
+std::optional<Error> unsupported_method(const SumOptions& options);
 
 /// Every P_i + Q_j, with j varying fastest (neighbours in the list overlap; the unions rely on
 /// it). Fills convex_sums and ms_convex_sums.

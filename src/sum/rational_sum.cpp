@@ -174,12 +174,7 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
 const char* to_string(SumPath path) { return path == SumPath::Grid ? "grid" : "rational"; }
 
 Result<SumResult> minkowski_sum(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options) {
-  if (options.method == SumMethod::ReducedConvolution || options.method == SumMethod::FullConvolution) {
-    Error e;
-    e.code = ErrorCode::Unsupported;
-    e.message = "the convolution methods are not implemented yet; use --method decomposition";
-    return e;
-  }
+  if (std::optional<Error> e = detail::unsupported_method(options)) return *e;
   if (!options.force_rational) {
     if (std::optional<GridFit> fit = fit_grid(p, q)) {
       Result<PolygonSet> gp = to_grid(p, fit->scale, fit->offset_p);

@@ -184,7 +184,7 @@ class PlanarMap {
   /// the face whose interior contains p. O(log V + E) per query (a scan of the edges).
   MapLocation locate(const RatPoint& p) const;
 
-  /// A point strictly inside bounded face f (certified: exact predicates only). O(V) per call.
+  /// A point strictly inside bounded face f (certified: exact predicates only). O(size of f's cycles) per call.
   RatPoint interior_point(std::uint32_t face) const;
 
   /// Boundary rings of the region where label 0's winding is positive, interior on the left:

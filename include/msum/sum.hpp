@@ -58,10 +58,11 @@ struct SumOptions {
 struct SumStats {
   SumPath path = SumPath::Grid;           ///< Rational: the slow path, with its own decomposition
   std::size_t holes_filled = 0;           ///< input holes dropped as covered anyway (hole_filter.cpp)
+  std::size_t collision_tests = 0;        ///< reduced convolution: faces decided by the collision test
   std::size_t pieces_p = 0;
   std::size_t pieces_q = 0;
   std::size_t convex_sums = 0;            ///< pairs P_i + Q_j summed
-  std::size_t input_segments = 0;         ///< edges of all convex sums
+  std::size_t input_segments = 0;         ///< edges of all convex sums; the convolution's segments
   std::size_t arrangement_vertices = 0;
   std::size_t arrangement_edges = 0;
   std::size_t arrangement_faces = 0;      ///< bounded face cycles
@@ -69,7 +70,7 @@ struct SumStats {
   std::size_t output_vertices = 0;
   std::size_t holes = 0;
   double ms_decompose = 0;
-  double ms_convex_sums = 0;
+  double ms_convex_sums = 0;              ///< the convex sums; generating the convolution
   double ms_union = 0;
   double ms_tight = 0;                    ///< the tight set, when asked for
   std::uint64_t predicates_filtered = 0;
@@ -92,6 +93,7 @@ void visit_stats(const SumStats& s, F&& f) {
   f("arrangement_faces", s.arrangement_faces);
   f("union_merges", s.union_merges);
   f("holes_filled", s.holes_filled);
+  f("collision_tests", s.collision_tests);
   f("output_vertices", s.output_vertices);
   f("holes", s.holes);
   f("ms_decompose", s.ms_decompose);
@@ -113,9 +115,10 @@ struct SumResult {
   std::vector<std::pair<RatPoint, RatPoint>> arrangement_edges;
 };
 
-/// P + Q for closed polygonal sets. Method Auto currently means Decomposition. Errors:
-/// Unsupported for a method not built yet or a decomposition that cannot take an input; an error
-/// about one operand has Error::file "P" or "Q".
+/// P + Q for closed polygonal sets. Method Auto currently means Decomposition; the convolution
+/// methods build one arrangement of the convolution segments (docs/design/convolution.md) and
+/// ignore the decomposition and union options. Errors: Unsupported for a decomposition that
+/// cannot take an input; an error about one operand has Error::file "P" or "Q".
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options = {});
 
 /// P + Q for exact rational operands (valid polygons with holes, e.g. from from_rat_rings:
@@ -126,8 +129,8 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
 /// exactly: (P + a) + (Q + b) = (P + Q) + (a + b), and canonical form is invariant under
 /// translation and positive scaling, so the bytes are those of the grid sum. Otherwise (or with
 /// force_rational) it runs on the exact rational path: each polygon is cut into convex pieces
-/// by horizontal slab chords (src/decompose/rational_slab.hpp; decomposition options are ignored
-/// there, stats.path says Rational), every pair is summed and the union taken as options say,
+/// by horizontal slab chords (src/decompose/rational_slab.hpp; the method and decomposition options
+/// are ignored there, stats.path says Rational), every pair is summed and the union taken as options say,
 /// without the grid path's hole filter. Same errors as the grid overload.
 Result<SumResult> minkowski_sum(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options = {});
 

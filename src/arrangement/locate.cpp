@@ -128,19 +128,29 @@ RatPoint PlanarMap::interior_point(std::uint32_t face) const {
   const RatPoint &v = vertices_[vi], &a = vertices_[ai], &b = vertices_[bi];
   MSUM_CHECK(orientation(v, a, b) == Sign::Positive);
   // No edge crosses v-a or b-v, and no edge leaves v into the corner; an edge that meets the open
-  // triangle v, a, b has an end in the closed triangle. With none there, the triangle lies in the
-  // face. Otherwise the end c furthest from line a-b sees v: every edge inside the triangle is at
-  // most as far from a-b as c, so the open segment v-c meets none, and its midpoint is inside.
+  // triangle v, a, b has an end in the closed triangle. With no end of an edge of f's boundary
+  // there, the triangle lies in f. Otherwise the end c furthest from line a-b sees v: a boundary
+  // edge of f that met the open segment v-c would have an end further from a-b than c, so v-c
+  // stays in f and its midpoint is inside. Only f's own cycles are read: O(size of f).
   const RatPoint* c = nullptr;
-  for (std::uint32_t w = 0; w < vertices_.size(); ++w) {
-    if (w == vi || w == ai || w == bi || vertex_out_[w] == kNone) continue;
+  auto consider = [&](std::uint32_t w) {
+    if (w == vi || w == ai || w == bi) return;
     const RatPoint& p = vertices_[w];
     if (orientation(v, a, p) == Sign::Negative || orientation(a, b, p) == Sign::Negative ||
         orientation(b, v, p) == Sign::Negative) {
-      continue;
+      return;
     }
     if (!c || cross_sign(a, b, *c, p) == Sign::Positive) c = &p;
-  }
+  };
+  auto cycle = [&](std::uint32_t first) {
+    std::uint32_t g = first;
+    do {
+      consider(halfedges_[g].origin);
+      g = halfedges_[g].next;
+    } while (g != first);
+  };
+  cycle(start);
+  for (std::uint32_t k = 0; k < faces_[face].hole_count; ++k) cycle(hole_halfedges_[faces_[face].first_hole + k]);
   if (!c) return centroid(v, a, b);
   return midpoint(v, *c);
 }

@@ -9,71 +9,88 @@
 
 namespace msum {
 
+namespace {
+
+bool is_convolution(SumMethod m) { return m == SumMethod::ReducedConvolution || m == SumMethod::FullConvolution; }
+
+// An operand's error names it ("P" or "Q") for the caller to replace with a file name.
+Error naming(Error e, const char* operand) {
+  if (e.file.empty()) e.file = operand;
+  return e;
+}
+
+// Decomposes both operands as options say; `mixed` (Section 5.2) chooses a decomposition
+// against the other operand's.
+std::optional<Error> decompose_both(const PolygonSet& p, const PolygonSet& q, const SumOptions& options,
+                                    Result<Decomposition>& dp, Result<Decomposition>& dq) {
+  const bool mixed_p = options.decomposition_p.method == DecompositionMethod::Mixed;
+  const bool mixed_q = options.decomposition_q.method == DecompositionMethod::Mixed;
+  std::optional<Stage> stage;
+  if (mixed_p && mixed_q) {
+    stage.emplace("decomposing P and Q together (mixed)");
+    Result<MixedDecomposition> both = decompose_mixed(p, q);
+    if (!both) return naming(both.error(), "P");
+    dp = std::move(both.value().p);
+    dq = std::move(both.value().q);
+  } else if (mixed_p) {
+    stage.emplace("decomposing Q");
+    dq = decompose(q, options.decomposition_q);
+    if (!dq) return naming(dq.error(), "Q");
+    stage.reset();
+    stage.emplace("decomposing P (mixed, against Q)");
+    dp = decompose_mixed_against(p, q, dq.value());
+    if (!dp) return naming(dp.error(), "P");
+  } else {
+    stage.emplace("decomposing P");
+    dp = decompose(p, options.decomposition_p);
+    if (!dp) return naming(dp.error(), "P");
+    stage.reset();
+    stage.emplace(mixed_q ? "decomposing Q (mixed, against P)" : "decomposing Q");
+    dq = mixed_q ? decompose_mixed_against(q, p, dp.value()) : decompose(q, options.decomposition_q);
+    if (!dq) return naming(dq.error(), "Q");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options) {
-  if (std::optional<Error> e = detail::unsupported_method(options)) return *e;
   SumResult result;
   SumStats& stats = result.stats;
   KernelCounters counters;
   const CounterScope counting(&counters);  // this call's predicates, on this thread
   const BudgetScope limits(options.budget);
   const Stage whole("computing P + Q");
-  std::optional<Stage> stage;
+  std::vector<ConvexPiece> pp, pq;  // the decompositions' pieces
 
   auto t0 = std::chrono::steady_clock::now();
   const std::optional<PolygonSet> p_fill = detail::fill_covered_holes(p, q, &stats.holes_filled);
   const PolygonSet& p_filled = p_fill ? *p_fill : p;
   const std::optional<PolygonSet> q_fill = detail::fill_covered_holes(q, p_filled, &stats.holes_filled);
   const PolygonSet& q_filled = q_fill ? *q_fill : q;
-  // An operand's error names it ("P" or "Q") for the caller to replace with a file name.
-  auto naming = [](Error e, const char* operand) {
-    if (e.file.empty()) e.file = operand;
-    return e;
-  };
-  // `mixed` (Section 5.2) chooses a decomposition against the other operand's.
-  const bool mixed_p = options.decomposition_p.method == DecompositionMethod::Mixed;
-  const bool mixed_q = options.decomposition_q.method == DecompositionMethod::Mixed;
-  Result<Decomposition> dp = Decomposition{}, dq = Decomposition{};
-  if (mixed_p && mixed_q) {
-    stage.emplace("decomposing P and Q together (mixed)");
-    Result<MixedDecomposition> both = decompose_mixed(p_filled, q_filled);
-    if (!both) return naming(both.error(), "P");
-    dp = std::move(both.value().p);
-    dq = std::move(both.value().q);
-  } else if (mixed_p) {
-    stage.emplace("decomposing Q");
-    dq = decompose(q_filled, options.decomposition_q);
-    if (!dq) return naming(dq.error(), "Q");
-    stage.reset();
-    stage.emplace("decomposing P (mixed, against Q)");
-    dp = decompose_mixed_against(p_filled, q_filled, dq.value());
-    if (!dp) return naming(dp.error(), "P");
+  std::vector<ConvexPiece> sums;  // the decomposition methods' convex sums
+  if (is_convolution(options.method)) {
+    detail::sum_by_convolution(p_filled, q_filled, options, result);
   } else {
-    stage.emplace("decomposing P");
-    dp = decompose(p_filled, options.decomposition_p);
-    if (!dp) return naming(dp.error(), "P");
-    stage.reset();
-    stage.emplace(mixed_q ? "decomposing Q (mixed, against P)" : "decomposing Q");
-    dq = mixed_q ? decompose_mixed_against(q_filled, p_filled, dp.value()) : decompose(q_filled, options.decomposition_q);
-    if (!dq) return naming(dq.error(), "Q");
+    Result<Decomposition> dp = Decomposition{}, dq = Decomposition{};
+    if (std::optional<Error> e = decompose_both(p_filled, q_filled, options, dp, dq)) return *e;
+    stats.ms_decompose = detail::ms_since(t0);
+    pp = std::move(dp.value().pieces);
+    pq = std::move(dq.value().pieces);
+    stats.pieces_p = pp.size();
+    stats.pieces_q = pq.size();
+    sums = detail::all_convex_sums(pp, pq, &stats);
+    detail::unite_sums(sums, options, result);
   }
-  stage.reset();
-  stats.ms_decompose = detail::ms_since(t0);
-  const std::vector<ConvexPiece>& pp = dp.value().pieces;
-  const std::vector<ConvexPiece>& pq = dq.value().pieces;
-  stats.pieces_p = pp.size();
-  stats.pieces_q = pq.size();
-
-  const std::vector<ConvexPiece> sums = detail::all_convex_sums(pp, pq, &stats);
-
-  detail::unite_sums(sums, options, result);
 
   if (options.tight_set) {
     // The hole filter keeps the set but can lose tight placements (Q fitting a hole exactly), so
-    // the tight set is taken from the sums of the unfilled inputs.
+    // the tight set is taken from the sums of the unfilled inputs. The convolutions take it from
+    // a decomposition too (not yet from their own arrangement).
     result.has_tight_set = true;
     t0 = std::chrono::steady_clock::now();
     const Stage tight("computing the tight set");
-    if (stats.holes_filled == 0) {
+    if (stats.holes_filled == 0 && !is_convolution(options.method)) {
       result.tight = tight_set_of_convex(sums);
     } else {
       // T does not depend on the decomposition: where the chosen one takes no holes, use slab.
@@ -94,8 +111,8 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
 
   detail::finish_stats(result, counters);
   if (options.keep_details) {
-    result.pieces_p = pp;
-    result.pieces_q = pq;
+    result.pieces_p = std::move(pp);
+    result.pieces_q = std::move(pq);
   }
   return result;
 }

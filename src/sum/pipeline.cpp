@@ -6,14 +6,6 @@
 
 namespace msum::detail {
 
-std::optional<Error> unsupported_method(const SumOptions& options) {
-  if (options.method != SumMethod::ReducedConvolution && options.method != SumMethod::FullConvolution) return {};
-  Error e;
-  e.code = ErrorCode::Unsupported;
-  e.message = "the convolution methods are not implemented yet; use --method decomposition";
-  return e;
-}
-
 std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq,
                                          SumStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();

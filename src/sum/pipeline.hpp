@@ -3,7 +3,6 @@
 #pragma once
 
 #include <chrono>
-#include <optional>
 #include <vector>
 
 #include "msum/sum.hpp"
@@ -14,8 +13,10 @@ inline double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// The Unsupported error for a method neither path implements yet (the convolutions), else none.
-std::optional<Error> unsupported_method(const SumOptions& options);
+/// P + Q by options.method (reduced or full convolution) into result: polygons, the segment
+/// count and generation time (input_segments, ms_convex_sums), the arrangement's sizes, the
+/// collision tests and ms_union (src/sum/convolution_sum.cpp).
+void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, const SumOptions& options, SumResult& result);
 
 /// Every P_i + Q_j, with j varying fastest (neighbours in the list overlap; the unions rely on
 /// it). Fills convex_sums and ms_convex_sums.

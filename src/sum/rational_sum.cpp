@@ -174,7 +174,6 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
 const char* to_string(SumPath path) { return path == SumPath::Grid ? "grid" : "rational"; }
 
 Result<SumResult> minkowski_sum(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options) {
-  if (std::optional<Error> e = detail::unsupported_method(options)) return *e;
   if (!options.force_rational) {
     if (std::optional<GridFit> fit = fit_grid(p, q)) {
       Result<PolygonSet> gp = to_grid(p, fit->scale, fit->offset_p);

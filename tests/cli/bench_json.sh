@@ -27,6 +27,10 @@ check 3 21/4 "bench --repeat 3"
 run bench "$DATA/cgal/bench/comb.dat:1" "$DATA/cgal/bench/comb.dat:2" --repeat 1 --decomposition-q slab
 expect_rc 0 "bench on a CGAL two-polygon file"
 python3 -c 'import json,sys; d=json.loads(open(sys.argv[1]).read()); assert d["area"]' "$TMP/out" || fail "bench comb"
-run bench "$TMP/l.dat" "$TMP/half.dat" --method full-convolution; expect_rc 2 "bench of an unimplemented method"
+for m in reduced-convolution full-convolution; do
+  run bench "$TMP/l.dat" "$TMP/half.dat" --method $m --repeat 3; expect_rc 0 "bench --method $m"
+  check 3 21/4 "bench --method $m"
+done
+run bench "$TMP/l.dat" "$TMP/half.dat" --decomposition none; expect_rc 2 "bench of a decomposition that cannot take the input"
 [ -s "$TMP/out" ] && fail "no JSON when the bench fails"
 finish

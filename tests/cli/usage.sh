@@ -25,10 +25,10 @@ run decompose "$A"; expect_rc 2 "decompose without --method"
 run decompose "$A" --method bogus; expect_rc 2 "decompose with an unknown method"
 run bench "$A" "$B" --repeat 0; expect_rc 2 "bench --repeat 0"
 
-run sum "$A" "$B" --method reduced-convolution; expect_rc 2 "reduced convolution (not built yet)"
-expect_err "not implemented" "reduced convolution says it is not implemented"
-run sum "$A" "$B" --method full-convolution; expect_rc 2 "full convolution (not built yet)"
-expect_err "not implemented" "full convolution says it is not implemented"
+for m in reduced-convolution full-convolution decomposition auto; do
+  run sum "$A" "$B" --method $m; expect_rc 0 "--method $m"
+done
+run sum "$A" "$B" --method no-such-method; expect_rc 2 "an unknown --method"
 for u in arrangement incremental divide-conquer; do
   run sum "$A" "$B" --union $u; expect_rc 0 "--union $u"
 done

@@ -146,6 +146,11 @@ std::vector<Config> configs(bool p_holes, bool q_holes, bool full) {
                      o});
     }
   }
+  for (SumMethod m : {SumMethod::ReducedConvolution, SumMethod::FullConvolution}) {
+    SumOptions o;
+    o.method = m;
+    out.push_back({"method=" + std::string(to_string(m)), o});
+  }
   return out;
 }
 

@@ -34,6 +34,7 @@ TEST(WriteJson, EmptySetWithStatsListsEveryField) {
   s.arrangement_faces = 3;
   s.union_merges = 5;
   s.holes_filled = 1;
+  s.collision_tests = 7;
   s.output_vertices = 6;
   s.holes = 0;
   s.ms_decompose = 0.5;
@@ -57,6 +58,7 @@ TEST(WriteJson, EmptySetWithStatsListsEveryField) {
             "    \"arrangement_faces\": 3,\n"
             "    \"union_merges\": 5,\n"
             "    \"holes_filled\": 1,\n"
+            "    \"collision_tests\": 7,\n"
             "    \"output_vertices\": 6,\n"
             "    \"holes\": 0,\n"
             "    \"ms_decompose\": 0.5,\n"

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // msum_compare_cgal: msum against CGAL 5.5 on the same inputs in one run; prints a markdown table.
 //
-// For each shared pair: msum slab vs CGAL's Polygon_vertical_decomposition_2, msum angle-bisector
-// and msum small-side-angle-bisector (the paper's Section 5.3 method CGAL implements) vs CGAL's
-// Small_side_angle_bisector_decomposition_2 (simple polygons only), and CGAL's reduced
-// convolution as a reference. Each timing is the sum computation alone (parsing and conversion
-// into CGAL's types excluded; decomposition included), the median of K repeats interleaved
-// round-robin so that machine noise hits every method alike. Ratios are CGAL / msum (> 1: msum
-// faster). The last column says whether msum's slab result equals CGAL's reduced convolution
-// exactly (area and canonical boundary).
+// For each shared pair: msum slab, angle-bisector, small-side angle-bisector, reduced and full
+// convolution; CGAL's vertical decomposition, small-side angle-bisector (simple polygons only),
+// reduced and full convolution (simple polygons only). Each timing is the sum computation alone
+// (parsing and conversion into CGAL's types excluded; decomposition included), the median of K
+// repeats interleaved round-robin so that machine noise hits every method alike. Ratios are
+// CGAL / msum (> 1: msum faster): slab against vertical, reduced convolution against reduced
+// convolution, and msum's fastest method against CGAL's fastest on the pair. The last column
+// says whether msum's slab result equals CGAL's reduced convolution exactly (area and canonical
+// boundary).
 //
 // Usage: msum_compare_cgal [--repeat K] [--data DIR]
 #include <algorithm>
@@ -61,6 +62,12 @@ SumOptions decomposition(DecompositionMethod m) {
   o.method = SumMethod::Decomposition;
   o.decomposition_p.method = m;
   o.decomposition_q.method = m;
+  return o;
+}
+
+SumOptions convolution(SumMethod m) {
+  SumOptions o;
+  o.method = m;
   return o;
 }
 
@@ -117,39 +124,52 @@ int main(int argc, char** argv) {
       {"pwh2", "pwh2"}, {"pwh1", "pwh2"}, {"pwh3", "pwh1"}, {"pwh3", "pwh2"}};
   for (const auto& [a, b] : test_pairs) pairs.push_back({a + "+" + b, "test/" + a + ".dat", "test/" + b + ".dat"});
 
+  struct MsumColumn {
+    const char* name;
+    SumOptions options;
+  };
+  std::vector<MsumColumn> msum_columns = {{"slab", decomposition(DecompositionMethod::Slab)},
+                                          {"AB", decomposition(DecompositionMethod::AngleBisector)},
+                                          {"small-side AB", decomposition(DecompositionMethod::SmallSideAngleBisector)},
+                                          {"reduced conv.", convolution(SumMethod::ReducedConvolution)},
+                                          {"full conv.", convolution(SumMethod::FullConvolution)}};
+  const std::vector<std::pair<const char*, CgalMethod>> cgal_columns = {
+      {"vertical", CgalMethod::VerticalDecomposition},
+      {"SSAB", CgalMethod::SmallSideAngleBisector},
+      {"reduced conv.", CgalMethod::ReducedConvolution},
+      {"full conv.", CgalMethod::FullConvolution}};
   std::cout << "Median of " << repeat << " runs, milliseconds; ratio = CGAL / msum (> 1: msum faster).\n\n";
-  std::cout << "| pair | vertices | msum slab | CGAL vertical | ratio | msum angle-bisector | msum small-side AB | "
-               "CGAL SSAB | ratio AB | ratio small-side | CGAL reduced conv. | msum = CGAL |\n";
-  std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|\n";
+  std::cout << "| pair | vertices |";
+  for (const MsumColumn& c : msum_columns) std::cout << " msum " << c.name << " |";
+  for (const auto& c : cgal_columns) std::cout << " CGAL " << c.first << " |";
+  std::cout << " ratio slab/vertical | ratio RC/RC | msum best | CGAL best | ratio best/best | msum = CGAL |\n";
+  std::cout << "|---|---:|";
+  for (std::size_t k = 0; k < msum_columns.size() + cgal_columns.size() + 5; ++k) std::cout << "---:|";
+  std::cout << ":---:|\n";
   for (const Pair& pr : pairs) {
     PolygonSet q;
     const std::optional<PolygonSet> p = read_pair(data + pr.p, data + pr.q, &q);
     if (!p || p->polygons().size() != 1 || q.polygons().size() != 1) {
-      std::cout << "| " << pr.name << " | could not read | | | | | | | | | | |\n";
+      std::cout << "| " << pr.name << " | could not read |\n";
       continue;
     }
     const CgalPolygon cp(p->polygons()[0]), cq(q.polygons()[0]);
     const bool holes = cp.has_holes() || cq.has_holes();
-    std::vector<double> slab, ab, ss, vert, ssab, rc;
-    std::string slab_err, ab_err, ss_err, cgal_err;
+    std::vector<std::vector<double>> mine(msum_columns.size()), theirs(cgal_columns.size());
+    std::vector<std::string> mine_err(msum_columns.size()), cgal_err(cgal_columns.size());
     std::vector<RatPolygonWithHoles> slab_out;
-    const SumOptions slab_opt = decomposition(DecompositionMethod::Slab);
-    const SumOptions ab_opt = decomposition(DecompositionMethod::AngleBisector);
-    const SumOptions ss_opt = decomposition(DecompositionMethod::SmallSideAngleBisector);
+    // Round-robin: every method once per round, so that machine noise hits all of them alike.
     for (int k = 0; k < repeat; ++k) {
-      if (slab_err.empty())
-        if (auto ms = time_msum(*p, q, slab_opt, k == 0 ? &slab_out : nullptr, &slab_err)) slab.push_back(*ms);
-      if (ab_err.empty())
-        if (auto ms = time_msum(*p, q, ab_opt, nullptr, &ab_err)) ab.push_back(*ms);
-      if (ss_err.empty())
-        if (auto ms = time_msum(*p, q, ss_opt, nullptr, &ss_err)) ss.push_back(*ms);
-      for (auto [m, sink] : {std::pair{CgalMethod::VerticalDecomposition, &vert},
-                             std::pair{CgalMethod::SmallSideAngleBisector, &ssab},
-                             std::pair{CgalMethod::ReducedConvolution, &rc}}) {
-        if (!cgal_accepts(m, holes)) continue;
-        const CgalSum s = cgal_minkowski_sum(cp, cq, m, /*convert=*/false);
-        if (s.ok) sink->push_back(s.ms);
-        else cgal_err = s.error;
+      for (std::size_t c = 0; c < msum_columns.size(); ++c) {
+        if (!mine_err[c].empty()) continue;
+        std::vector<RatPolygonWithHoles>* out = k == 0 && c == 0 ? &slab_out : nullptr;
+        if (auto ms = time_msum(*p, q, msum_columns[c].options, out, &mine_err[c])) mine[c].push_back(*ms);
+      }
+      for (std::size_t c = 0; c < cgal_columns.size(); ++c) {
+        if (!cgal_accepts(cgal_columns[c].second, holes) || !cgal_err[c].empty()) continue;
+        const CgalSum s = cgal_minkowski_sum(cp, cq, cgal_columns[c].second, /*convert=*/false);
+        if (s.ok) theirs[c].push_back(s.ms);
+        else cgal_err[c] = s.error;
       }
     }
     std::string same = "—";
@@ -157,14 +177,25 @@ int main(int argc, char** argv) {
       const CgalSum ref = cgal_minkowski_sum(cp, cq, CgalMethod::ReducedConvolution);
       if (ref.ok) same = compare_regions(region_of(slab_out), ref.region).equal() ? "yes" : "**no**";
     }
-    std::cout << "| " << pr.name << " | " << (p->vertex_count() + q.vertex_count()) << " | " << cell(slab) << " | "
-              << cell(vert) << " | " << ratio(vert, slab) << " | " << cell(ab) << " | " << cell(ss) << " | "
-              << cell(ssab) << " | " << ratio(ssab, ab) << " | " << ratio(ssab, ss) << " | " << cell(rc) << " | " << same
-              << " |\n";
-    if (!slab_err.empty()) std::cerr << pr.name << ": msum slab: " << slab_err << "\n";
-    if (!ab_err.empty()) std::cerr << pr.name << ": msum angle-bisector: " << ab_err << "\n";
-    if (!ss_err.empty()) std::cerr << pr.name << ": msum small-side-angle-bisector: " << ss_err << "\n";
-    if (!cgal_err.empty()) std::cerr << pr.name << ": " << cgal_err << "\n";
+    auto best = [](const std::vector<std::vector<double>>& columns) {
+      std::vector<double> b;
+      for (const std::vector<double>& v : columns) {
+        if (!v.empty() && (b.empty() || median(v) < median(b))) b = v;
+      }
+      return b;
+    };
+    const std::vector<double> mine_best = best(mine), cgal_best = best(theirs);
+    std::cout << "| " << pr.name << " | " << (p->vertex_count() + q.vertex_count()) << " |";
+    for (const std::vector<double>& v : mine) std::cout << " " << cell(v) << " |";
+    for (const std::vector<double>& v : theirs) std::cout << " " << cell(v) << " |";
+    std::cout << " " << ratio(theirs[0], mine[0]) << " | " << ratio(theirs[2], mine[3]) << " | " << cell(mine_best)
+              << " | " << cell(cgal_best) << " | " << ratio(cgal_best, mine_best) << " | " << same << " |\n";
+    for (std::size_t c = 0; c < msum_columns.size(); ++c) {
+      if (!mine_err[c].empty()) std::cerr << pr.name << ": msum " << msum_columns[c].name << ": " << mine_err[c] << "\n";
+    }
+    for (std::size_t c = 0; c < cgal_columns.size(); ++c) {
+      if (!cgal_err[c].empty()) std::cerr << pr.name << ": CGAL " << cgal_columns[c].first << ": " << cgal_err[c] << "\n";
+    }
     std::cout.flush();
   }
   std::cout << "\nCGAL exact number type: " << cgal_exact_type_name() << "; built with CGAL_NDEBUG.\n";

@@ -51,9 +51,11 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   nlohmann::ordered_json j;
   j["inputs"] = {args.a, args.b};
   j["method"] = to_string(o.method);
-  j["decomposition_p"] = msum::to_string(o.decomposition_p.method);
-  j["decomposition_q"] = msum::to_string(o.decomposition_q.method);
-  j["union"] = to_string(o.union_method);
+  // The convolutions decompose nothing and take no union of convex sums: null there.
+  const bool pieces = o.method == SumMethod::Auto || o.method == SumMethod::Decomposition;
+  j["decomposition_p"] = pieces ? nlohmann::ordered_json(msum::to_string(o.decomposition_p.method)) : nullptr;
+  j["decomposition_q"] = pieces ? nlohmann::ordered_json(msum::to_string(o.decomposition_q.method)) : nullptr;
+  j["union"] = pieces ? nlohmann::ordered_json(to_string(o.union_method)) : nullptr;
   j["repeat"] = ms.size();
   j["ms_median"] = median(ms);
   j["ms_min"] = *std::min_element(ms.begin(), ms.end());

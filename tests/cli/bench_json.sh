@@ -16,7 +16,11 @@ for k in ["method", "repeat", "ms_median", "ms_min", "pieces_p", "pieces_q", "ar
 assert d["repeat"] == int(sys.argv[2]), d["repeat"]
 assert d["area"] == sys.argv[3], d["area"]
 assert 0 <= d["ms_min"] <= d["ms_median"], d
-assert d["pieces_p"] >= 2 and d["pieces_q"] == 1, d
+if d["method"] in ("decomposition", "auto"):
+    assert d["pieces_p"] >= 2 and d["pieces_q"] == 1, d
+else:
+    assert d["pieces_p"] == 0 and d["decomposition_p"] is None and d["union"] is None, d
+    assert d["input_segments"] > 0 and d["arrangement_vertices"] > 0, d
 PY
 }
 

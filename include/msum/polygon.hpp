@@ -90,6 +90,9 @@ std::optional<Location> parse_location(std::string_view name);
 
 /// Exact point location in a polygon with holes (O(n)).
 Location locate(const PolygonWithHoles& polygon, const RatPoint& p);
+/// Location of p in the polygon translated by `offset` (|coordinates + offset| < 2^36: the
+/// translated vertices stay small points, nothing is constructed). O(n).
+Location locate(const PolygonWithHoles& polygon, const Point& offset, const RatPoint& p);
 /// Exact point location in a simple ring given in either orientation (O(n)).
 Location locate(const RatRing& ring, const RatPoint& p);
 

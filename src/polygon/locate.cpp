@@ -19,30 +19,40 @@ std::optional<Point> as_grid_point(const RatPoint& p) {
   return Point{p.ix(), p.iy()};
 }
 
-Location locate_in(const Polygon& ring, const RatPoint& p, const std::optional<Point>& grid) {
-  if (grid) return detail::locate_point(ring.vertices(), *grid);
-  return locate(to_rat_ring(ring.vertices()), p);
-}
-
-}  // namespace
-
-Location locate(const RatRing& ring, const RatPoint& p) {
+// The crossing rule on ring[0 .. n), vertices read as RatPoints by `vertex(i)`: edges wholly
+// above or below p are skipped by two comparisons; the others are tested for p on them, then
+// for a crossing.
+template <class Vertex>
+Location crossing_rule(std::size_t n, const Vertex& vertex, const RatPoint& p) {
   bool inside = false;
-  const std::size_t n = ring.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const RatPoint& a = ring[i];
-    const RatPoint& b = ring[(i + 1) % n];
+    const auto& a = vertex(i);
+    const auto& b = vertex((i + 1) % n);
+    const Sign sa = compare_y(a, p), sb = compare_y(b, p);
+    if (sa == sb && sa != Sign::Zero) continue;
     if (a == b) {  // not in a valid ring; tolerated so that the answer stays defined
       if (a == p) return Location::Boundary;
       continue;
     }
     if (on_segment(p, a, b)) return Location::Boundary;
-    bool a_above = compare_y(a, p) == Sign::Positive, b_above = compare_y(b, p) == Sign::Positive;
+    const bool a_above = sa == Sign::Positive, b_above = sb == Sign::Positive;
     if (a_above == b_above) continue;
-    Sign o = orientation(a, b, p);
+    const Sign o = orientation(a, b, p);
     if (b_above ? o == Sign::Positive : o == Sign::Negative) inside = !inside;
   }
   return inside ? Location::Inside : Location::Outside;
+}
+
+Location locate_in(const Polygon& ring, const RatPoint& p, const std::optional<Point>& grid) {
+  if (grid) return detail::locate_point(ring.vertices(), *grid);
+  const Ring& r = ring.vertices();
+  return crossing_rule(r.size(), [&r](std::size_t i) { return RatPoint(r[i]); }, p);  // no conversion of the ring
+}
+
+}  // namespace
+
+Location locate(const RatRing& ring, const RatPoint& p) {
+  return crossing_rule(ring.size(), [&ring](std::size_t i) -> const RatPoint& { return ring[i]; }, p);
 }
 
 Location locate(const PolygonWithHoles& polygon, const RatPoint& p) {
@@ -51,6 +61,23 @@ Location locate(const PolygonWithHoles& polygon, const RatPoint& p) {
   if (outer != Location::Inside) return outer;
   for (const Polygon& hole : polygon.holes()) {
     switch (locate_in(hole, p, grid)) {
+      case Location::Inside: return Location::Outside;
+      case Location::Boundary: return Location::Boundary;
+      case Location::Outside: break;
+    }
+  }
+  return Location::Inside;
+}
+
+Location locate(const PolygonWithHoles& polygon, const Point& offset, const RatPoint& p) {
+  auto in_ring = [&](const Polygon& ring) {
+    const Ring& r = ring.vertices();
+    return crossing_rule(r.size(), [&](std::size_t i) { return RatPoint(r[i] + offset); }, p);
+  };
+  const Location outer = in_ring(polygon.outer());
+  if (outer != Location::Inside) return outer;
+  for (const Polygon& hole : polygon.holes()) {
+    switch (in_ring(hole)) {
       case Location::Inside: return Location::Outside;
       case Location::Boundary: return Location::Boundary;
       case Location::Outside: break;

@@ -26,9 +26,27 @@ enum class ConvolutionKind {
 /// for k segments.
 std::vector<WeightedSegment> convolution_segments(const PolygonSet& p, const PolygonSet& q, ConvolutionKind kind);
 
-/// Exact collision test: does P meet z - Q (closed sets: touching counts)? Boundaries are tested
-/// pairwise where their boxes overlap (a sweep in x), then one vertex of every polygon of each set
-/// is located in the other. O((m + n) log(m + n) + k) for k pairs of edges with overlapping boxes.
-bool meets_reflected(const PolygonSet& p, const PolygonSet& q, const RatPoint& z);
+/// Exact collision test at points z: does P meet z - Q (closed sets: touching counts), i.e. is z
+/// in P + Q? Boundaries are tested where their boxes overlap (a sweep in x against P's edges,
+/// sorted once), each pair by one point-in-parallelogram test on grid corners; then one vertex of
+/// every polygon of each set is located in the other. O(n log n + m + k) per point for k pairs of
+/// edges with overlapping boxes. Keeps its arrays from call to call (one per thread).
+class CollisionTest {
+ public:
+  CollisionTest(const PolygonSet& p, const PolygonSet& q);
+  bool meets(const RatPoint& z);
+
+ private:
+  struct Edge {
+    Point a, b;
+    double x0, x1, y0, y1;  // a box containing the segment (exact for P's edges)
+  };
+  bool boundaries_meet(const RatPoint& z);
+
+  const PolygonSet& p_;
+  const PolygonSet& q_;
+  std::vector<Edge> p_edges_, q_edges_, b_boxes_;  // b_boxes_: Q's edges with the boxes of z - Q
+  std::vector<const Edge*> active_p_, active_b_;
+};
 
 }  // namespace msum::detail

@@ -2,6 +2,7 @@
 // P + Q by convolution: one arrangement of the convolution segments, its faces kept by winding
 // number (full) or by orientation and an exact collision test (reduced; Behar & Lien 2011).
 #include <chrono>
+#include <optional>
 
 #include "msum/arrangement.hpp"
 #include "sum/convolution.hpp"
@@ -24,10 +25,12 @@ std::vector<char> reduced_faces(const PlanarMap& map, const PolygonSet& p, const
     if (along > 0) in[hs[h].face] = 1;
   }
   in[0] = 0;
+  std::optional<CollisionTest> collide;  // built at the first candidate hole
   for (std::uint32_t f = 1; f < in.size(); ++f) {
     if (in[f]) continue;
+    if (!collide) collide.emplace(p, q);
     ++stats.collision_tests;
-    in[f] = meets_reflected(p, q, map.interior_point(f)) ? 1 : 0;
+    in[f] = collide->meets(map.interior_point(f)) ? 1 : 0;
   }
   return in;
 }

@@ -51,10 +51,11 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   nlohmann::ordered_json j;
   j["inputs"] = {args.a, args.b};
   j["method"] = to_string(o.method);
-  // The convolutions decompose nothing and take no union of convex sums: null there.
-  const bool pieces = o.method == SumMethod::Auto || o.method == SumMethod::Decomposition;
-  j["decomposition_p"] = pieces ? nlohmann::ordered_json(msum::to_string(o.decomposition_p.method)) : nullptr;
-  j["decomposition_q"] = pieces ? nlohmann::ordered_json(msum::to_string(o.decomposition_q.method)) : nullptr;
+  // What ran (auto's choice); the convolutions decompose nothing and take no union of convex
+  // sums: null there.
+  const bool pieces = s.method_run == SumMethod::Decomposition;
+  j["decomposition_p"] = pieces ? nlohmann::ordered_json(msum::to_string(s.decomposition_p_run)) : nullptr;
+  j["decomposition_q"] = pieces ? nlohmann::ordered_json(msum::to_string(s.decomposition_q_run)) : nullptr;
   j["union"] = pieces ? nlohmann::ordered_json(to_string(o.union_method)) : nullptr;
   j["repeat"] = ms.size();
   j["ms_median"] = median(ms);

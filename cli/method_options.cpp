@@ -52,7 +52,9 @@ std::string decomposition_names() {
 }
 
 void add_method_options(CLI::App& command, MethodOptions& o) {
-  command.add_option("--method", o.method, "How to compute the sum (auto currently means decomposition)")
+  command.add_option("--method", o.method,
+                     "How to compute the sum (auto: chosen per pair; --decomposition* or --union with auto "
+                     "mean decomposition)")
       ->check(CLI::IsMember(names_of<SumMethod>()))
       ->capture_default_str();
   auto* both = command.add_option("--decomposition", o.decomposition,
@@ -64,9 +66,10 @@ void add_method_options(CLI::App& command, MethodOptions& o) {
   both->excludes(p)->excludes(q);
   command.add_option("--direction", o.direction, "Chord direction DX,DY for the slab decomposition (default 0,1)")
       ->type_name("DX,DY");
-  command.add_option("--union", o.union_method, "How to take the union of the convex sums")
-      ->check(CLI::IsMember(names_of<UnionMethod>()))
-      ->capture_default_str();
+  command.add_option("--union", o.union_method,
+                     "How to take the union of the convex sums (default " +
+                         std::string(to_string(SumOptions{}.union_method)) + ")")
+      ->check(CLI::IsMember(names_of<UnionMethod>()));
 }
 
 Result<Point> parse_direction(const std::string& text) {
@@ -84,6 +87,10 @@ Result<Point> parse_direction(const std::string& text) {
 Result<SumOptions> to_sum_options(const MethodOptions& o) {
   SumOptions s;
   if (std::optional<SumMethod> m = parse_sum_method(o.method)) s.method = *m;
+  // Asking for a decomposition or a union is asking for the decomposition method.
+  const bool decomposition_asked = !o.decomposition.empty() || !o.decomposition_p.empty() ||
+                                   !o.decomposition_q.empty() || !o.direction.empty() || !o.union_method.empty();
+  if (s.method == SumMethod::Auto && decomposition_asked) s.method = SumMethod::Decomposition;
   if (std::optional<UnionMethod> u = parse_union_method(o.union_method)) s.union_method = *u;
   auto dp = decomposition_or_default(o.decomposition_p, o.decomposition);
   if (!dp) return dp.error();

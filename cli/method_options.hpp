@@ -15,7 +15,7 @@ struct MethodOptions {
   std::string decomposition_p;  ///< P only
   std::string decomposition_q;  ///< Q only
   std::string direction;        ///< "DX,DY" for slab decompositions
-  std::string union_method = "divide-conquer";
+  std::string union_method;     ///< empty: the default union
 };
 
 void add_method_options(CLI::App& command, MethodOptions& options);

@@ -26,11 +26,13 @@ std::string describe_input(const InputMapping& m, std::size_t i) {
          ", " + count(input_hole_count(m, i), "hole", "holes");
 }
 
-std::string describe_method(const SumOptions& o) {
+// The method asked for and, for auto, the one that ran ("auto: reduced-convolution").
+std::string describe_method(const SumOptions& o, const SumStats& st) {
   std::string text(to_string(o.method));
-  if (o.method != SumMethod::Auto && o.method != SumMethod::Decomposition) return text;
-  text += " (P: " + std::string(msum::to_string(o.decomposition_p.method)) +
-          ", Q: " + std::string(msum::to_string(o.decomposition_q.method)) + "; union: " + std::string(to_string(o.union_method)) + ")";
+  if (o.method == SumMethod::Auto) text += ": " + std::string(to_string(st.method_run));
+  if (st.method_run != SumMethod::Decomposition) return text;
+  text += " (P: " + std::string(msum::to_string(st.decomposition_p_run)) +
+          ", Q: " + std::string(msum::to_string(st.decomposition_q_run)) + "; union: " + std::string(to_string(o.union_method)) + ")";
   return text;
 }
 
@@ -90,10 +92,15 @@ void print_summary(std::ostream& out, const SumSummary& s) {
     out << "  grid         none: exact rational path\n";
   }
   if (st.path == SumPath::Rational) out << "  path         rational (slab pieces of its own; decomposition options ignored)\n";
-  out << "  method       " << describe_method(*s.options) << '\n';
-  out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; "
-      << count(st.convex_sums, "convex sum", "convex sums") << ", " << count(st.input_segments, "segment", "segments")
-      << '\n';
+  out << "  method       " << describe_method(*s.options, st) << '\n';
+  if (st.method_run == SumMethod::Decomposition) {
+    out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; "
+        << count(st.convex_sums, "convex sum", "convex sums") << ", " << count(st.input_segments, "segment", "segments")
+        << '\n';
+  } else {
+    out << "  convolution  " << count(st.input_segments, "segment", "segments") << "; "
+        << count(st.collision_tests, "collision test", "collision tests") << '\n';
+  }
   if (st.union_merges > 0) {
     // The merging unions cut only where two partial unions meet, and build no faces.
     out << "  merges       " << st.union_merges << "; the largest cut " << count(st.arrangement_vertices, "vertex", "vertices")
@@ -111,8 +118,13 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   }
   mpq_class a = area(polygons);
   out << "  area         " << describe_area(a, s.exact_area) << '\n';
-  out << "  time (ms)    read " << ms(s.ms_read) << ", decompose " << ms(st.ms_decompose) << ", convex sums "
-      << ms(st.ms_convex_sums) << ", union " << ms(st.ms_union);
+  if (st.method_run == SumMethod::Decomposition) {
+    out << "  time (ms)    read " << ms(s.ms_read) << ", decompose " << ms(st.ms_decompose) << ", convex sums "
+        << ms(st.ms_convex_sums) << ", union " << ms(st.ms_union);
+  } else {
+    out << "  time (ms)    read " << ms(s.ms_read) << ", convolution " << ms(st.ms_convex_sums) << ", arrangement and faces "
+        << ms(st.ms_union);
+  }
   if (s.tight) out << ", tight set " << ms(st.ms_tight);
   out << ", sum total " << ms(s.ms_sum) << ", write "
       << ms(s.ms_write) << '\n';

@@ -57,8 +57,14 @@ struct SumOptions {
 
 struct SumStats {
   SumPath path = SumPath::Grid;           ///< Rational: the slow path, with its own decomposition
+  SumMethod method_run = SumMethod::Decomposition;  ///< the method that ran (auto's choice)
+  /// The decompositions that ran (the Decomposition method only; auto chooses them too).
+  DecompositionMethod decomposition_p_run = DecompositionMethod::None, decomposition_q_run = DecompositionMethod::None;
   std::size_t holes_filled = 0;           ///< input holes dropped as covered anyway (hole_filter.cpp)
   std::size_t collision_tests = 0;        ///< reduced convolution: faces decided by the collision test
+  /// auto: its model's predicted costs of the reduced convolution and of the decomposition, in
+  /// microseconds of this machine (0 when not predicted: another method, or too few segments).
+  double auto_cost_convolution = 0, auto_cost_decomposition = 0;
   std::size_t pieces_p = 0;
   std::size_t pieces_q = 0;
   std::size_t convex_sums = 0;            ///< pairs P_i + Q_j summed
@@ -84,6 +90,10 @@ struct SumStats {
 template <class F>
 void visit_stats(const SumStats& s, F&& f) {
   f("path", to_string(s.path));
+  f("method_run", to_string(s.method_run));
+  const bool decomposed = s.method_run == SumMethod::Decomposition;
+  f("decomposition_p_run", decomposed ? to_string(s.decomposition_p_run) : std::string_view());
+  f("decomposition_q_run", decomposed ? to_string(s.decomposition_q_run) : std::string_view());
   f("pieces_p", s.pieces_p);
   f("pieces_q", s.pieces_q);
   f("convex_sums", s.convex_sums);
@@ -94,6 +104,8 @@ void visit_stats(const SumStats& s, F&& f) {
   f("union_merges", s.union_merges);
   f("holes_filled", s.holes_filled);
   f("collision_tests", s.collision_tests);
+  f("auto_cost_convolution", s.auto_cost_convolution);
+  f("auto_cost_decomposition", s.auto_cost_decomposition);
   f("output_vertices", s.output_vertices);
   f("holes", s.holes);
   f("ms_decompose", s.ms_decompose);
@@ -115,9 +127,10 @@ struct SumResult {
   std::vector<std::pair<RatPoint, RatPoint>> arrangement_edges;
 };
 
-/// P + Q for closed polygonal sets. Method Auto currently means Decomposition; the convolution
-/// methods build one arrangement of the convolution segments (docs/design/convolution.md) and
-/// ignore the decomposition and union options. Errors: Unsupported for a decomposition that
+/// P + Q for closed polygonal sets. The convolution methods build one arrangement of the
+/// convolution segments (docs/design/convolution.md) and ignore the decomposition and union
+/// options; Auto runs the reduced convolution, or the small-side angle-bisector decomposition
+/// with the given union where a cost model predicts it cheaper (stats.method_run says which). Errors: Unsupported for a decomposition that
 /// cannot take an input; an error about one operand has Error::file "P" or "Q".
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options = {});
 

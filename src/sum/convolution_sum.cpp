@@ -37,12 +37,15 @@ std::vector<char> reduced_faces(const PlanarMap& map, const PolygonSet& p, const
 
 }  // namespace
 
-void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, const SumOptions& options, SumResult& result) {
+void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod method, bool keep_details,
+                        SumResult& result, std::vector<WeightedSegment>* given) {
   SumStats& stats = result.stats;
-  const bool full = options.method == SumMethod::FullConvolution;
+  const bool full = method == SumMethod::FullConvolution;
   auto t0 = std::chrono::steady_clock::now();
   std::vector<WeightedSegment> segments;
-  {
+  if (given) {
+    segments = std::move(*given);
+  } else {
     const Stage stage(full ? "generating the full convolution" : "generating the reduced convolution");
     segments = convolution_segments(p, q, full ? ConvolutionKind::Full : ConvolutionKind::Reduced);
   }
@@ -58,7 +61,7 @@ void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, const SumOptio
   stats.arrangement_vertices = map.vertex_count();
   stats.arrangement_edges = map.edge_count();
   stats.arrangement_faces = map.bounded_face_count();
-  if (options.keep_details) {
+  if (keep_details) {
     const std::vector<RatPoint>& v = map.vertices();
     for (std::uint32_t h = 0; h < map.halfedges().size(); h += 2) {
       result.arrangement_edges.emplace_back(v[map.halfedges()[h].origin], v[map.target(h)]);

@@ -68,19 +68,34 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   const PolygonSet& p_filled = p_fill ? *p_fill : p;
   const std::optional<PolygonSet> q_fill = detail::fill_covered_holes(q, p_filled, &stats.holes_filled);
   const PolygonSet& q_filled = q_fill ? *q_fill : q;
+  // `auto` chooses the method, and for a decomposition the decompositions, per pair.
+  SumOptions run = options;
+  std::optional<detail::AutoChoice> choice;
+  if (options.method == SumMethod::Auto) {
+    const Stage stage("choosing a method");
+    choice = detail::choose_method(p_filled, q_filled);
+    run.method = choice->method;
+    stats.auto_cost_convolution = choice->convolution_cost;
+    stats.auto_cost_decomposition = choice->decomposition_cost;
+    run.decomposition_p.method = run.decomposition_q.method = DecompositionMethod::SmallSideAngleBisector;
+  }
+  stats.method_run = run.method;
   std::vector<ConvexPiece> sums;  // the decomposition methods' convex sums
-  if (is_convolution(options.method)) {
-    detail::sum_by_convolution(p_filled, q_filled, options, result);
+  if (is_convolution(run.method)) {
+    detail::sum_by_convolution(p_filled, q_filled, run.method, options.keep_details, result,
+                               choice && !choice->segments.empty() ? &choice->segments : nullptr);
   } else {
+    stats.decomposition_p_run = run.decomposition_p.method;
+    stats.decomposition_q_run = run.decomposition_q.method;
     Result<Decomposition> dp = Decomposition{}, dq = Decomposition{};
-    if (std::optional<Error> e = decompose_both(p_filled, q_filled, options, dp, dq)) return *e;
+    if (std::optional<Error> e = decompose_both(p_filled, q_filled, run, dp, dq)) return *e;
     stats.ms_decompose = detail::ms_since(t0);
     pp = std::move(dp.value().pieces);
     pq = std::move(dq.value().pieces);
     stats.pieces_p = pp.size();
     stats.pieces_q = pq.size();
     sums = detail::all_convex_sums(pp, pq, &stats);
-    detail::unite_sums(sums, options, result);
+    detail::unite_sums(sums, run, result);
   }
 
   if (options.tight_set) {
@@ -90,7 +105,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     result.has_tight_set = true;
     t0 = std::chrono::steady_clock::now();
     const Stage tight("computing the tight set");
-    if (stats.holes_filled == 0 && !is_convolution(options.method)) {
+    if (stats.holes_filled == 0 && !is_convolution(run.method)) {
       result.tight = tight_set_of_convex(sums);
     } else {
       // T does not depend on the decomposition: where the chosen one takes no holes, use slab.
@@ -100,9 +115,9 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
         o.method = DecompositionMethod::Slab;
         return decompose(set, o);
       };
-      Result<Decomposition> fp = decompose_unfilled(p, options.decomposition_p);
+      Result<Decomposition> fp = decompose_unfilled(p, run.decomposition_p);
       if (!fp) return naming(fp.error(), "P");
-      Result<Decomposition> fq = decompose_unfilled(q, options.decomposition_q);
+      Result<Decomposition> fq = decompose_unfilled(q, run.decomposition_q);
       if (!fq) return naming(fq.error(), "Q");
       result.tight = tight_set_of_convex(detail::all_convex_sums(fp.value().pieces, fq.value().pieces));
     }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <vector>
 
+#include "msum/arrangement.hpp"
 #include "msum/sum.hpp"
 
 namespace msum::detail {
@@ -13,10 +14,23 @@ inline double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// P + Q by options.method (reduced or full convolution) into result: polygons, the segment
-/// count and generation time (input_segments, ms_convex_sums), the arrangement's sizes, the
-/// collision tests and ms_union (src/sum/convolution_sum.cpp).
-void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, const SumOptions& options, SumResult& result);
+/// P + Q by `method` (reduced or full convolution) into result: polygons, the segment count and
+/// generation time (input_segments, ms_convex_sums), the arrangement's sizes, the collision tests
+/// and ms_union (src/sum/convolution_sum.cpp). `segments`, when given, are the convolution's
+/// segments already generated (auto's choice generates them).
+void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod method, bool keep_details,
+                        SumResult& result, std::vector<WeightedSegment>* segments = nullptr);
+
+/// What `auto` runs on a grid pair (src/sum/auto_method.cpp): reduced convolution, or the
+/// small-side angle-bisector decomposition where the convolution's arrangement is predicted to
+/// cost more. Keeps the reduced convolution's segments for reuse.
+struct AutoChoice {
+  SumMethod method = SumMethod::ReducedConvolution;
+  std::vector<WeightedSegment> segments;  ///< the reduced convolution (empty if not chosen)
+  double crossings = 0;                   ///< estimated crossings among them (0 below 1000 segments)
+  double convolution_cost = 0, decomposition_cost = 0;  ///< the model's estimates, microseconds
+};
+AutoChoice choose_method(const PolygonSet& p, const PolygonSet& q);
 
 /// Every P_i + Q_j, with j varying fastest (neighbours in the list overlap; the unions rely on
 /// it). Fills convex_sums and ms_convex_sums.

@@ -139,6 +139,8 @@ Result<SumResult> rational_path(const RatPolygonSet& p, const RatPolygonSet& q, 
   SumResult result;
   SumStats& stats = result.stats;
   stats.path = SumPath::Rational;
+  stats.method_run = SumMethod::Decomposition;  // whatever was asked: slab pieces on this path
+  stats.decomposition_p_run = stats.decomposition_q_run = DecompositionMethod::Slab;
   KernelCounters counters;
   const CounterScope counting(&counters);  // this call's predicates, on this thread
   const BudgetScope limits(options.budget);

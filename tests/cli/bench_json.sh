@@ -16,7 +16,8 @@ for k in ["method", "repeat", "ms_median", "ms_min", "pieces_p", "pieces_q", "ar
 assert d["repeat"] == int(sys.argv[2]), d["repeat"]
 assert d["area"] == sys.argv[3], d["area"]
 assert 0 <= d["ms_min"] <= d["ms_median"], d
-if d["method"] in ("decomposition", "auto"):
+assert d["method_run"] in ("decomposition", "reduced-convolution", "full-convolution"), d
+if d["method_run"] == "decomposition":
     assert d["pieces_p"] >= 2 and d["pieces_q"] == 1, d
 else:
     assert d["pieces_p"] == 0 and d["decomposition_p"] is None and d["union"] is None, d

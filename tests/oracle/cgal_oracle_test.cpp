@@ -191,9 +191,9 @@ std::vector<MsumMethod> msum_methods() {
       out.push_back(mm);
     }
   }
-  for (SumMethod m : {SumMethod::ReducedConvolution, SumMethod::FullConvolution}) {
+  for (SumMethod m : {SumMethod::ReducedConvolution, SumMethod::FullConvolution, SumMethod::Auto}) {
     MsumMethod mm;
-    mm.name = m == SumMethod::ReducedConvolution ? "reduced-convolution" : "full-convolution";
+    mm.name = std::string(to_string(m));
     mm.options.method = m;
     out.push_back(mm);
   }

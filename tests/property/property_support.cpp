@@ -146,7 +146,7 @@ std::vector<Config> configs(bool p_holes, bool q_holes, bool full) {
                      o});
     }
   }
-  for (SumMethod m : {SumMethod::ReducedConvolution, SumMethod::FullConvolution}) {
+  for (SumMethod m : {SumMethod::ReducedConvolution, SumMethod::FullConvolution, SumMethod::Auto}) {
     SumOptions o;
     o.method = m;
     out.push_back({"method=" + std::string(to_string(m)), o});

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: Apache-2.0
+// `--method auto`: reduced convolution unless its arrangement is predicted to cost more than a
+// small-side angle-bisector decomposition (a cost model fitted on bench/auto_corpus.py).
+#include <algorithm>
+#include <cmath>
+
+#include "sum/convolution.hpp"
+#include "sum/pipeline.hpp"
+
+namespace msum::detail {
+namespace {
+
+// Crossings among the segments, estimated from a sample: every stride-th segment is tested
+// against all others in doubles (an estimate that only picks a method; every method is exact).
+double estimated_crossings(const std::vector<WeightedSegment>& s) {
+  constexpr std::size_t kSample = 64;
+  const std::size_t k = s.size();
+  if (k < 2) return 0;
+  const std::size_t stride = std::max<std::size_t>(1, k / kSample);
+  auto side = [](double ax, double ay, double bx, double by, double cx, double cy) {
+    const double d = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    return d > 0 ? 1 : (d < 0 ? -1 : 0);
+  };
+  std::size_t sampled = 0, hits = 0;
+  for (std::size_t i = 0; i < k; i += stride) {
+    ++sampled;
+    const double ax = s[i].source.fx(), ay = s[i].source.fy(), bx = s[i].target.fx(), by = s[i].target.fy();
+    const double x0 = std::min(ax, bx), x1 = std::max(ax, bx), y0 = std::min(ay, by), y1 = std::max(ay, by);
+    for (std::size_t j = 0; j < k; ++j) {
+      const double cx = s[j].source.fx(), cy = s[j].source.fy(), dx = s[j].target.fx(), dy = s[j].target.fy();
+      if (std::max(cx, dx) < x0 || std::min(cx, dx) > x1 || std::max(cy, dy) < y0 || std::min(cy, dy) > y1) continue;
+      // Proper crossings only: segments that share an end are the convolution's chains.
+      if (side(ax, ay, bx, by, cx, cy) * side(ax, ay, bx, by, dx, dy) < 0 &&
+          side(cx, cy, dx, dy, ax, ay) * side(cx, cy, dx, dy, bx, by) < 0) {
+        ++hits;
+      }
+    }
+  }
+  return static_cast<double>(k) * static_cast<double>(hits) / static_cast<double>(sampled) / 2;
+}
+
+// Reflex vertices and rings of a set (rings read with the interior on the left).
+struct Shape {
+  std::size_t vertices = 0, reflex = 0, holes = 0;
+};
+Shape shape_of(const PolygonSet& set) {
+  Shape out;
+  auto ring = [&](const Ring& r) {
+    const std::size_t n = r.size();
+    out.vertices += n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (orientation(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) == Sign::Negative) ++out.reflex;
+    }
+  };
+  for (const PolygonWithHoles& poly : set.polygons()) {
+    ring(poly.outer().vertices());
+    for (const Polygon& h : poly.holes()) ring(h.vertices());
+    out.holes += poly.holes().size();
+  }
+  return out;
+}
+
+}  // namespace
+
+AutoChoice choose_method(const PolygonSet& p, const PolygonSet& q) {
+  AutoChoice c;
+  c.segments = convolution_segments(p, q, ConvolutionKind::Reduced);
+  const double k = static_cast<double>(c.segments.size());
+  // Below this many segments the reduced convolution is cheap whatever its crossings.
+  constexpr std::size_t kFewSegments = 1000;
+  if (c.segments.size() < kFewSegments) return c;
+  c.crossings = estimated_crossings(c.segments);
+  // Costs in microseconds, fitted on bench/auto_corpus.py (docs/benchmarks.md, "auto"): the
+  // arrangement costs ~0.6 per segment and ~2.2 per crossing; the decomposition ~0.12 n^2 per
+  // operand, and its union ~1.6 per edge of the convex sums, with about 0.7 r + 1 + h pieces per
+  // set (r reflex vertices, h holes; small-side chords often resolve two reflex vertices).
+  const Shape sp = shape_of(p), sq = shape_of(q);
+  auto pieces = [](const Shape& s) { return 0.7 * static_cast<double>(s.reflex) + 1 + static_cast<double>(s.holes); };
+  const double pp = pieces(sp), pq = pieces(sq);
+  const double m = static_cast<double>(sp.vertices), n = static_cast<double>(sq.vertices);
+  const double sum_edges = pq * (m + 2 * pp) + pp * (n + 2 * pq);
+  c.convolution_cost = 0.6 * k + 2.2 * c.crossings;
+  c.decomposition_cost = 0.12 * (m * m + n * n) + 1.6 * sum_edges;
+  if (c.convolution_cost > c.decomposition_cost) {
+    c.method = SumMethod::Decomposition;
+    c.segments = {};
+  }
+  return c;
+}
+
+}  // namespace msum::detail

@@ -2,11 +2,14 @@
 # SPDX-License-Identifier: Apache-2.0
 # The corpus that `--method auto` is fitted on: every msum method timed on each pair (msum bench).
 """Usage: bench/auto_corpus.py MSUM [--repeat K] [--out FILE.csv] [--quick]
+       bench/auto_corpus.py --pairs-out DIR [--quick]
 
 Pairs: CGAL's bench and test pairs, country borders (tests/data/countries) with a star, a square and
 a small robot, pairs of neighbouring borders, and no-fit-polygon pairs A + (-B) of the ESICUP items
 (tests/data/esicup). Each pair is timed with every method (msum bench, median of K runs, --timeout
 per run) and one CSV row per pair and method is written with the statistics that bench prints.
+With --pairs-out, nothing is timed: the pairs' files are written to DIR and their list, one
+"NAME FILE_A FILE_B" per line, to DIR/pairs.txt (for msum_compare_cgal --pairs).
 """
 import csv
 import itertools
@@ -88,7 +91,9 @@ def main():
         print(__doc__, file=sys.stderr)
         return 2
     msum = args.pop(0)
-    repeat, out, quick = "3", "auto_corpus.csv", False
+    repeat, out, quick, pairs_out = "3", "auto_corpus.csv", False, None
+    if msum == "--pairs-out":
+        pairs_out = args.pop(0)
     while args:
         a = args.pop(0)
         if a == "--repeat":
@@ -100,6 +105,12 @@ def main():
         else:
             print(__doc__, file=sys.stderr)
             return 2
+    if pairs_out:
+        os.makedirs(pairs_out, exist_ok=True)
+        with open(os.path.join(pairs_out, "pairs.txt"), "w") as f:
+            for name, a, b in corpus(pairs_out, quick):
+                f.write(f"{name} {a} {b}\n")
+        return 0
     with tempfile.TemporaryDirectory() as tmp, open(out, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=FIELDS)
         w.writeheader()

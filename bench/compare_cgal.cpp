@@ -11,12 +11,17 @@
 // says whether msum's slab result equals CGAL's reduced convolution exactly (area and canonical
 // boundary).
 //
-// Usage: msum_compare_cgal [--repeat K] [--data DIR]
+// msum `auto` (the default) is timed too and compared with CGAL's fastest method on the pair.
+// --pairs FILE adds pairs, one "NAME FILE_A FILE_B" per line (bench/auto_corpus.py --pairs-out
+// writes the corpus's pairs so).
+//
+// Usage: msum_compare_cgal [--repeat K] [--data DIR] [--pairs FILE]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -73,7 +78,7 @@ SumOptions convolution(SumMethod m) {
 
 /// Milliseconds of one msum sum, or nullopt (with the error printed once by the caller).
 std::optional<double> time_msum(const PolygonSet& p, const PolygonSet& q, const SumOptions& o,
-                                std::vector<RatPolygonWithHoles>* out, std::string* error) {
+                                std::vector<RatPolygonWithHoles>* out, std::string* error, std::string* ran = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
   Result<SumResult> r = minkowski_sum(p, q, o);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -82,6 +87,11 @@ std::optional<double> time_msum(const PolygonSet& p, const PolygonSet& q, const 
     return std::nullopt;
   }
   if (out != nullptr) *out = r.value().polygons;
+  if (ran != nullptr) {
+    const SumStats& s = r.value().stats;
+    *ran = s.method_run == SumMethod::Decomposition ? std::string(to_string(s.decomposition_p_run))
+                                                    : std::string(to_string(s.method_run));
+  }
   return ms;
 }
 
@@ -101,14 +111,17 @@ std::string ratio(const std::vector<double>& cgal, const std::vector<double>& mi
 
 int main(int argc, char** argv) {
   int repeat = 5;
+  std::string pairs_file;  // more pairs, one "NAME FILE_A FILE_B" per line
   std::string data = std::string(MSUM_TEST_DATA) + "/cgal/";
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (std::strcmp(argv[i], "--data") == 0 && i + 1 < argc) {
       data = std::string(argv[++i]) + "/";
+    } else if (std::strcmp(argv[i], "--pairs") == 0 && i + 1 < argc) {
+      pairs_file = argv[++i];
     } else {
-      std::cerr << "usage: msum_compare_cgal [--repeat K] [--data DIR]\n";
+      std::cerr << "usage: msum_compare_cgal [--repeat K] [--data DIR] [--pairs FILE]\n";
       return 2;
     }
   }
@@ -117,18 +130,27 @@ int main(int argc, char** argv) {
   };
   std::vector<Pair> pairs;
   for (const char* f : {"chain", "comb", "fork", "knife", "random", "random2"})
-    pairs.push_back({std::string("bench/") + f, std::string("bench/") + f + ".dat:1", std::string("bench/") + f + ".dat:2"});
+    pairs.push_back({std::string("bench/") + f, data + "bench/" + f + ".dat:1", data + "bench/" + f + ".dat:2"});
   const std::vector<std::pair<std::string, std::string>> test_pairs = {
       {"comb_part1", "comb_part2"}, {"fork_part1", "fork_part2"}, {"knife_part1", "knife_part2"},
       {"random_part1", "random_part2"}, {"star_50_1", "star_50_2"}, {"pwh1", "pwh1"},
       {"pwh2", "pwh2"}, {"pwh1", "pwh2"}, {"pwh3", "pwh1"}, {"pwh3", "pwh2"}};
-  for (const auto& [a, b] : test_pairs) pairs.push_back({a + "+" + b, "test/" + a + ".dat", "test/" + b + ".dat"});
+  for (const auto& [a, b] : test_pairs) pairs.push_back({a + "+" + b, data + "test/" + a + ".dat", data + "test/" + b + ".dat"});
+  if (!pairs_file.empty()) {
+    std::ifstream in(pairs_file);
+    if (!in) {
+      std::cerr << "cannot read " << pairs_file << "\n";
+      return 2;
+    }
+    for (Pair pr; in >> pr.name >> pr.p >> pr.q;) pairs.push_back(pr);
+  }
 
   struct MsumColumn {
     const char* name;
     SumOptions options;
   };
-  std::vector<MsumColumn> msum_columns = {{"slab", decomposition(DecompositionMethod::Slab)},
+  std::vector<MsumColumn> msum_columns = {{"auto", SumOptions{}},
+                                          {"slab", decomposition(DecompositionMethod::Slab)},
                                           {"AB", decomposition(DecompositionMethod::AngleBisector)},
                                           {"small-side AB", decomposition(DecompositionMethod::SmallSideAngleBisector)},
                                           {"reduced conv.", convolution(SumMethod::ReducedConvolution)},
@@ -142,13 +164,13 @@ int main(int argc, char** argv) {
   std::cout << "| pair | vertices |";
   for (const MsumColumn& c : msum_columns) std::cout << " msum " << c.name << " |";
   for (const auto& c : cgal_columns) std::cout << " CGAL " << c.first << " |";
-  std::cout << " ratio slab/vertical | ratio RC/RC | msum best | CGAL best | ratio best/best | msum = CGAL |\n";
+  std::cout << " msum ran | ratio slab/vertical | ratio RC/RC | msum best | CGAL best | ratio best/best | ratio auto/CGAL best | msum = CGAL |\n";
   std::cout << "|---|---:|";
-  for (std::size_t k = 0; k < msum_columns.size() + cgal_columns.size() + 5; ++k) std::cout << "---:|";
+  for (std::size_t k = 0; k < msum_columns.size() + cgal_columns.size() + 7; ++k) std::cout << "---:|";
   std::cout << ":---:|\n";
   for (const Pair& pr : pairs) {
     PolygonSet q;
-    const std::optional<PolygonSet> p = read_pair(data + pr.p, data + pr.q, &q);
+    const std::optional<PolygonSet> p = read_pair(pr.p, pr.q, &q);
     if (!p || p->polygons().size() != 1 || q.polygons().size() != 1) {
       std::cout << "| " << pr.name << " | could not read |\n";
       continue;
@@ -158,12 +180,17 @@ int main(int argc, char** argv) {
     std::vector<std::vector<double>> mine(msum_columns.size()), theirs(cgal_columns.size());
     std::vector<std::string> mine_err(msum_columns.size()), cgal_err(cgal_columns.size());
     std::vector<RatPolygonWithHoles> slab_out;
+    std::string auto_ran = "—";
     // Round-robin: every method once per round, so that machine noise hits all of them alike.
+    // Each round starts at the next msum method: the first run after CGAL's pays for touching
+    // memory again (measured: up to 2.5x on knife), and the median then ignores it.
     for (int k = 0; k < repeat; ++k) {
-      for (std::size_t c = 0; c < msum_columns.size(); ++c) {
+      for (std::size_t i = 0; i < msum_columns.size(); ++i) {
+        const std::size_t c = (i + static_cast<std::size_t>(k)) % msum_columns.size();
         if (!mine_err[c].empty()) continue;
-        std::vector<RatPolygonWithHoles>* out = k == 0 && c == 0 ? &slab_out : nullptr;
-        if (auto ms = time_msum(*p, q, msum_columns[c].options, out, &mine_err[c])) mine[c].push_back(*ms);
+        std::vector<RatPolygonWithHoles>* out = k == 0 && c == 1 ? &slab_out : nullptr;
+        if (auto ms = time_msum(*p, q, msum_columns[c].options, out, &mine_err[c], c == 0 ? &auto_ran : nullptr))
+          mine[c].push_back(*ms);
       }
       for (std::size_t c = 0; c < cgal_columns.size(); ++c) {
         if (!cgal_accepts(cgal_columns[c].second, holes) || !cgal_err[c].empty()) continue;
@@ -184,12 +211,13 @@ int main(int argc, char** argv) {
       }
       return b;
     };
-    const std::vector<double> mine_best = best(mine), cgal_best = best(theirs);
+    const std::vector<double> mine_best = best(std::vector<std::vector<double>>(mine.begin() + 1, mine.end())), cgal_best = best(theirs);
     std::cout << "| " << pr.name << " | " << (p->vertex_count() + q.vertex_count()) << " |";
     for (const std::vector<double>& v : mine) std::cout << " " << cell(v) << " |";
     for (const std::vector<double>& v : theirs) std::cout << " " << cell(v) << " |";
-    std::cout << " " << ratio(theirs[0], mine[0]) << " | " << ratio(theirs[2], mine[3]) << " | " << cell(mine_best)
-              << " | " << cell(cgal_best) << " | " << ratio(cgal_best, mine_best) << " | " << same << " |\n";
+    std::cout << " " << auto_ran << " | " << ratio(theirs[0], mine[1]) << " | " << ratio(theirs[2], mine[4]) << " | "
+              << cell(mine_best) << " | " << cell(cgal_best) << " | " << ratio(cgal_best, mine_best) << " | "
+              << ratio(cgal_best, mine[0]) << " | " << same << " |\n";
     for (std::size_t c = 0; c < msum_columns.size(); ++c) {
       if (!mine_err[c].empty()) std::cerr << pr.name << ": msum " << msum_columns[c].name << ": " << mine_err[c] << "\n";
     }

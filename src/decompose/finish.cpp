@@ -54,6 +54,19 @@ RatRing convex_shortcut_piece(const PolygonWithHoles& polygon) {
   return without_straight_vertices(to_rat_ring(polygon.outer().vertices()));
 }
 
+Decomposition convex_shortcut_decomposition(const PolygonWithHoles& polygon) {
+  // The polygon is its own piece: nothing to check, and the graph is its ring (every vertex,
+  // straight ones included, of degree 2).
+  Decomposition result;
+  result.pieces.push_back(convex_shortcut_piece(polygon));
+  DecompositionMetrics& m = result.metrics;
+  m.pieces = 1;
+  m.max_piece_size = result.pieces[0].size();
+  m.degree_squares = 4 * polygon.outer().size();
+  m.max_degree = 2;
+  return result;
+}
+
 Decomposition finish_decomposition(const PolygonWithHoles& polygon, std::vector<RatRing> pieces, std::size_t chords) {
   Decomposition result;
   result.pieces = std::move(pieces);

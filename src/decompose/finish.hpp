@@ -18,6 +18,9 @@ bool takes_convex_shortcut(const PolygonWithHoles& polygon);
 
 /// The shortcut's single piece: the outer ring without straight vertices.
 RatRing convex_shortcut_piece(const PolygonWithHoles& polygon);
+/// The decomposition of a polygon that takes the convex shortcut: its piece and its metrics,
+/// without the checks and the graph that finish_decomposition builds (O(n)).
+Decomposition convex_shortcut_decomposition(const PolygonWithHoles& polygon);
 
 /// The Decomposition decompose() would report for these pieces of `polygon`: check_pieces
 /// (throws InternalError on a non-convex piece or a wrong total area), reflex vertices, Steiner

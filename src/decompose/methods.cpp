@@ -154,13 +154,13 @@ Result<Decomposition> decompose(const PolygonWithHoles& polygon, const Decomposi
       return make_error(ErrorCode::OutOfRange, "the slab direction's coordinates must lie within +-(2^31 - 1)");
     }
   }
-  MethodOutput out;
+  Decomposition result;
   if (convex) {
-    out.pieces.push_back(decompose_detail::convex_shortcut_piece(polygon));  // the polygon itself
+    result = decompose_detail::convex_shortcut_decomposition(polygon);  // the polygon itself
   } else {
-    out = decompose_detail::run_method(polygon, options);
+    MethodOutput out = decompose_detail::run_method(polygon, options);
+    result = decompose_detail::finish_decomposition(polygon, std::move(out.pieces), out.chords);
   }
-  Decomposition result = decompose_detail::finish_decomposition(polygon, std::move(out.pieces), out.chords);
   result.metrics.milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -64,6 +64,15 @@ Shape shape_of(const PolygonSet& set) {
 
 AutoChoice choose_method(const PolygonSet& p, const PolygonSet& q) {
   AutoChoice c;
+  // Convex + convex: one convex sum, O(m + n), no arrangement at all.
+  auto convex = [](const PolygonSet& s) {
+    return s.polygons().size() == 1 && !s.polygons()[0].has_holes() && s.polygons()[0].outer().is_convex();
+  };
+  if (convex(p) && convex(q)) {
+    c.method = SumMethod::Decomposition;
+    c.decomposition = DecompositionMethod::None;
+    return c;
+  }
   c.segments = convolution_segments(p, q, ConvolutionKind::Reduced);
   const double k = static_cast<double>(c.segments.size());
   // Below this many segments the reduced convolution is cheap whatever its crossings.

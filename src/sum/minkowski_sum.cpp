@@ -77,7 +77,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     run.method = choice->method;
     stats.auto_cost_convolution = choice->convolution_cost;
     stats.auto_cost_decomposition = choice->decomposition_cost;
-    run.decomposition_p.method = run.decomposition_q.method = DecompositionMethod::SmallSideAngleBisector;
+    run.decomposition_p.method = run.decomposition_q.method = choice->decomposition;
   }
   stats.method_run = run.method;
   std::vector<ConvexPiece> sums;  // the decomposition methods' convex sums

@@ -30,6 +30,11 @@ void unite_sums(const std::vector<ConvexPiece>& sums, const SumOptions& options,
   SumStats& stats = result.stats;
   const std::string name = "taking the union (" + std::string(to_string(options.union_method)) + ")";
   const Stage stage(name);
+  if (sums.size() == 1) {  // convex + convex: the sum is already canonical (convex_sum)
+    result.polygons = {RatPolygonWithHoles{sums[0], {}}};
+    stats.ms_union = ms_since(t0);
+    return;
+  }
   switch (options.union_method) {
     case UnionMethod::Arrangement:
       result.polygons = union_of_convex(sums, &stats, options.keep_details ? &result.arrangement_edges : nullptr);

@@ -21,11 +21,12 @@ inline double ms_since(std::chrono::steady_clock::time_point t0) {
 void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod method, bool keep_details,
                         SumResult& result, std::vector<WeightedSegment>* segments = nullptr);
 
-/// What `auto` runs on a grid pair (src/sum/auto_method.cpp): reduced convolution, or the
-/// small-side angle-bisector decomposition where the convolution's arrangement is predicted to
-/// cost more. Keeps the reduced convolution's segments for reuse.
+/// What `auto` runs on a grid pair (src/sum/auto_method.cpp): one convex sum for two convex
+/// polygons; otherwise reduced convolution, or the small-side angle-bisector decomposition where
+/// the convolution's arrangement is predicted to cost more. Keeps the reduced convolution's segments for reuse.
 struct AutoChoice {
   SumMethod method = SumMethod::ReducedConvolution;
+  DecompositionMethod decomposition = DecompositionMethod::SmallSideAngleBisector;  ///< for Decomposition
   std::vector<WeightedSegment> segments;  ///< the reduced convolution (empty if not chosen)
   double crossings = 0;                   ///< estimated crossings among them (0 below 1000 segments)
   double convolution_cost = 0, decomposition_cost = 0;  ///< the model's estimates, microseconds

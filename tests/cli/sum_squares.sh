@@ -46,8 +46,12 @@ expect_out_file "$TMP/l+a.dat" "L + square (horizontal slabs)"
 run sum "$TMP/a.dat" "$TMP/b.dat" -o "$TMP/out.dat"; expect_rc 0 "sum -o"
 cmp -s "$TMP/out.dat" "$TMP/a+b.dat" || fail "-o file content"
 [ -s "$TMP/out" ] && fail "-o: nothing on stdout"
-for field in "a\.dat" "vertices" "method +auto: reduced-convolution" "convolution +[0-9]+ segments" "arrangement" "output" "area +9 = 9" "time \(ms\)"; do
-  expect_err "$field" "summary shows $field"
+for field in "a\.dat" "vertices" "method +auto: decomposition \(P: none, Q: none" "pieces +P 1, Q 1; 1 convex sum" "arrangement" "output" "area +9 = 9" "time \(ms\)"; do
+  expect_err "$field" "summary shows $field (two squares: one convex sum)"
+done
+run sum "$TMP/l.dat" "$TMP/a.dat" -o "$TMP/out.dat"; expect_rc 0 "sum -o of an L and a square"
+for field in "method +auto: reduced-convolution" "convolution +[0-9]+ segments; 0 collision tests" "time \(ms\) +read [0-9.]+, convolution"; do
+  expect_err "$field" "summary shows $field (an L: reduced convolution)"
 done
 run sum "$TMP/a.dat" "$TMP/b.dat" -o "$TMP/out.dat" --decomposition slab; expect_rc 0 "sum -o --decomposition slab"
 for field in "method +decomposition \(P: slab, Q: slab; union: divide-conquer\)" "pieces +P 1, Q 1"; do

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,12 +30,20 @@ std::size_t process_resident_bytes();
 /// The memory figure a Budget compares with its limit; process_resident_bytes by default.
 using MemoryProbe = std::size_t (*)();
 
+class Budget;
+
 struct Limits {
   /// Wall time allowed from the Budget's construction; zero or negative: already over.
   std::optional<std::chrono::nanoseconds> timeout;
   /// Largest memory figure allowed, in bytes.
   std::optional<std::size_t> max_memory_bytes;
   MemoryProbe memory_probe = &process_resident_bytes;
+  /// Progress (not a limit): called on the working thread at check points once `progress_after`
+  /// has passed since the Budget's construction, then at most every `progress_every`, and at every
+  /// new Stage after that; null: never. It must not throw. Budget::where() and
+  /// Budget::fraction() say where the work is.
+  std::function<void(const Budget&)> progress;
+  std::chrono::milliseconds progress_after{1000}, progress_every{200};
 };
 
 enum class LimitKind { Time, Memory };
@@ -83,6 +92,8 @@ class Budget {
   std::size_t memory_seen() const { return memory_seen_; }
   /// The current Stage chain, outermost first, joined by ": " ("" outside every Stage).
   std::string where() const;
+  /// How far the innermost Stage that knows its total is (k / n, in [0, 1]); -1 when none does.
+  double fraction() const;
   /// Where the work was when an exception (std::bad_alloc, say) last unwound out of a Stage of
   /// this budget: the chain as where() said it then ("" if none did).
   const std::string& unwound_at() const { return unwound_at_; }
@@ -93,11 +104,13 @@ class Budget {
   void on_countdown();  // the slow part of a check point
   void check_time() const;
   void check_memory();
+  void maybe_progress();
   [[noreturn]] void exceeded(LimitKind kind, const std::string& measure) const;
 
   Limits limits_;
   Clock::time_point start_;
   std::optional<Clock::time_point> deadline_;
+  Clock::time_point next_progress_;
   std::uint32_t countdown_ = 1;        // check points left until the next clock read
   std::uint32_t probe_countdown_ = 1;  // clock reads left until the next memory probe
   std::size_t memory_seen_ = 0;

@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -63,6 +64,22 @@ std::string megabytes(std::size_t bytes) {
 
 Budget::Budget(const Limits& limits) : limits_(limits), start_(Clock::now()) {
   if (limits_.timeout) deadline_ = start_ + *limits_.timeout;
+  next_progress_ = start_ + limits_.progress_after;
+}
+
+void Budget::maybe_progress() {
+  if (!limits_.progress) return;
+  const Clock::time_point now = Clock::now();
+  if (now < next_progress_) return;
+  next_progress_ = now + limits_.progress_every;
+  limits_.progress(*this);
+}
+
+double Budget::fraction() const {
+  for (const Stage* s = stage_; s; s = s->parent_) {
+    if (s->n_ > 0) return std::min(1.0, static_cast<double>(s->k_) / static_cast<double>(s->n_));
+  }
+  return -1;
 }
 
 double Budget::elapsed_seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -106,11 +123,13 @@ void Budget::check_memory() {
 void Budget::check() {
   check_time();
   check_memory();
+  maybe_progress();
 }
 
 void Budget::on_countdown() {
   countdown_ = kTicksPerClockCheck;
   check_time();
+  maybe_progress();
   if (--probe_countdown_ == 0) {
     probe_countdown_ = kTicksPerProbe / kTicksPerClockCheck;
     check_memory();

@@ -109,5 +109,17 @@ run sum "$TMP/huge-count.dat" "$sq" --max-memory 256 --timeout 10
 expect_rc 3 "a .dat ring declaring 10^15 vertices"
 expect_err "file ends after 2 of 999999999999999 vertices" "huge count: message"
 
+# Progress: a line on stderr (a terminal, or MSUM_PROGRESS=always) once the work passes
+# MSUM_PROGRESS_AFTER seconds (1 by default), erased before the summary; --quiet silences it.
+STAR="$DATA/cgal/test/star_50_1.dat"
+MSUM_PROGRESS=always MSUM_PROGRESS_AFTER=0 run sum "$STAR" "$STAR" -o "$TMP/sum.dat"; expect_rc 0 "sum with progress"
+expect_err "msum: [0-9.]+ s  (reading|computing P \+ Q)" "the progress line names the stage"
+python3 -c 'import sys; e = open(sys.argv[1], "rb").read(); assert e.rsplit(b"\r\x1b[K", 1)[1].startswith(b"msum sum ")' "$TMP/err" ||
+  fail "the progress line is erased before the summary"
+MSUM_PROGRESS=always MSUM_PROGRESS_AFTER=0 run sum "$STAR" "$STAR" -o "$TMP/sum.dat" --quiet; expect_rc 0 "sum --quiet"
+grep -aq "computing P" "$TMP/err" && fail "--quiet: no progress line"
+MSUM_PROGRESS=always run sum "$STAR" "$STAR" -o "$TMP/sum.dat"; expect_rc 0 "sum shorter than a second"
+grep -aq "computing P" "$TMP/err" && fail "no progress line for work shorter than a second"
+
 if grep -q "internal error" "$TMP/err"; then fail "internal error reported"; fi
 finish

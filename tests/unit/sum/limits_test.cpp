@@ -9,6 +9,7 @@
 
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "msum/boolean.hpp"
 #include "msum/budget.hpp"
@@ -185,6 +186,48 @@ TEST(Budget, StagesNestAndReportProgress) {
     const BudgetScope none(nullptr);  // null keeps the active budget
     EXPECT_EQ(active_budget(), &budget);
   }
+}
+
+TEST(Budget, ProgressIsReportedFromInsideTheWork) {
+  // With no delay, every check point may report; the reports name the stages and the fraction
+  // done, and the sum's result does not change.
+  std::vector<std::string> places;
+  std::vector<double> fractions;
+  Limits limits;
+  limits.progress_after = 0ms;
+  limits.progress_every = 0ms;
+  limits.progress = [&](const Budget& b) {
+    places.push_back(b.where());
+    fractions.push_back(b.fraction());
+  };
+  Budget budget(limits);
+  SumOptions options;
+  options.method = SumMethod::Decomposition;
+  options.budget = &budget;
+  const SumResult reported = minkowski_sum(big().ps, big().qs, options).take();
+  options.budget = nullptr;
+  const SumResult plain = minkowski_sum(big().ps, big().qs, options).take();
+  EXPECT_EQ(write_dat(reported.polygons), write_dat(plain.polygons));
+  ASSERT_GT(places.size(), 10u);
+  bool saw_pairs = false;
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    EXPECT_TRUE(starts_with(places[i], "computing P + Q")) << places[i];
+    EXPECT_TRUE(fractions[i] == -1 || (fractions[i] >= 0 && fractions[i] <= 1)) << fractions[i];
+    if (places[i].find("summing convex pairs (pair ") != std::string::npos && fractions[i] > 0) saw_pairs = true;
+  }
+  EXPECT_TRUE(saw_pairs) << "a stage with a known total reports its fraction";
+}
+
+TEST(Budget, ProgressWaitsForItsDelay) {
+  int calls = 0;
+  Limits limits;
+  limits.progress_after = 3600s;
+  limits.progress = [&](const Budget&) { ++calls; };
+  Budget budget(limits);
+  SumOptions options;
+  options.budget = &budget;
+  (void)minkowski_sum(big().ps, big().qs, options).take();
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(Budget, UnwindingRemembersWhereTheWorkWas) {

@@ -16,6 +16,9 @@
 // writes the corpus's pairs so).
 //
 // Usage: msum_compare_cgal [--repeat K] [--data DIR] [--pairs FILE]
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -95,6 +98,37 @@ std::optional<double> time_msum(const PolygonSet& p, const PolygonSet& q, const 
   return ms;
 }
 
+/// CGAL's timing run in a child process: CGAL 5.5 crashes (SIGSEGV in Union_of_segment_cycles_2,
+/// its full convolution) on some pairs, e.g. Austria + Slovenia; the table then says so.
+CgalSum isolated_cgal_sum(const CgalPolygon& p, const CgalPolygon& q, CgalMethod m) {
+  int fds[2];
+  if (pipe(fds) != 0) return cgal_minkowski_sum(p, q, m, /*convert=*/false);
+  const pid_t child = fork();
+  if (child == 0) {
+    close(fds[0]);
+    const CgalSum s = cgal_minkowski_sum(p, q, m, /*convert=*/false);
+    const double msg[2] = {s.ok ? 1.0 : 0.0, s.ms};
+    (void)!write(fds[1], msg, sizeof msg);
+    _exit(0);
+  }
+  close(fds[1]);
+  double msg[2] = {0, 0};
+  const bool got = read(fds[0], msg, sizeof msg) == static_cast<ssize_t>(sizeof msg);
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  CgalSum out;
+  if (got && msg[0] == 1.0) {
+    out.ok = true;
+    out.ms = msg[1];
+  } else if (WIFSIGNALED(status)) {
+    out.error = "crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+  } else {
+    out.error = "failed";
+  }
+  return out;
+}
+
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, v < 10 ? "%.2f" : "%.1f", v);
@@ -102,6 +136,10 @@ std::string fmt(double v) {
 }
 
 std::string cell(const std::vector<double>& v) { return v.empty() ? "—" : fmt(median(v)); }
+std::string cell(const std::vector<double>& v, const std::string& error) {
+  if (v.empty() && error.rfind("crashed", 0) == 0) return "**" + error + "**";
+  return cell(v);
+}
 std::string ratio(const std::vector<double>& cgal, const std::vector<double>& mine) {
   if (cgal.empty() || mine.empty() || median(mine) <= 0) return "—";
   return fmt(median(cgal) / median(mine)) + "×";
@@ -194,7 +232,7 @@ int main(int argc, char** argv) {
       }
       for (std::size_t c = 0; c < cgal_columns.size(); ++c) {
         if (!cgal_accepts(cgal_columns[c].second, holes) || !cgal_err[c].empty()) continue;
-        const CgalSum s = cgal_minkowski_sum(cp, cq, cgal_columns[c].second, /*convert=*/false);
+        const CgalSum s = isolated_cgal_sum(cp, cq, cgal_columns[c].second);
         if (s.ok) theirs[c].push_back(s.ms);
         else cgal_err[c] = s.error;
       }
@@ -214,7 +252,7 @@ int main(int argc, char** argv) {
     const std::vector<double> mine_best = best(std::vector<std::vector<double>>(mine.begin() + 1, mine.end())), cgal_best = best(theirs);
     std::cout << "| " << pr.name << " | " << (p->vertex_count() + q.vertex_count()) << " |";
     for (const std::vector<double>& v : mine) std::cout << " " << cell(v) << " |";
-    for (const std::vector<double>& v : theirs) std::cout << " " << cell(v) << " |";
+    for (std::size_t c = 0; c < theirs.size(); ++c) std::cout << " " << cell(theirs[c], cgal_err[c]) << " |";
     std::cout << " " << auto_ran << " | " << ratio(theirs[0], mine[1]) << " | " << ratio(theirs[2], mine[4]) << " | "
               << cell(mine_best) << " | " << cell(cgal_best) << " | " << ratio(cgal_best, mine_best) << " | "
               << ratio(cgal_best, mine[0]) << " | " << same << " |\n";

@@ -20,6 +20,7 @@ if(MSUM_CGAL_ORACLE)
   include(${PROJECT_SOURCE_DIR}/tests/oracle/bridge.cmake)
   add_executable(msum_compare_cgal ${CMAKE_CURRENT_SOURCE_DIR}/compare_cgal.cpp)
   target_link_libraries(msum_compare_cgal PRIVATE msum_cgal_bridge msum_testsupport msum)
+  target_include_directories(msum_compare_cgal PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the segment floor
   target_compile_definitions(msum_compare_cgal PRIVATE MSUM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   add_executable(msum_compare_booleans ${CMAKE_CURRENT_SOURCE_DIR}/compare_booleans.cpp)
   target_link_libraries(msum_compare_booleans PRIVATE msum_cgal_bridge msum_testsupport msum)

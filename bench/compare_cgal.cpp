@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "msum/io.hpp"
+#include "sum/convolution.hpp"
 #include "msum/sum.hpp"
 #include "oracle/cgal_bridge.hpp"
 #include "support/exact_region.hpp"
@@ -129,6 +130,20 @@ CgalSum isolated_cgal_sum(const CgalPolygon& p, const CgalPolygon& q, CgalMethod
   return out;
 }
 
+/// The segment-sort floor: generating the reduced convolution's segments and sorting them by
+/// their lexicographically smaller ends, what any convolution-based sum must do at least.
+double segment_floor_ms(const PolygonSet& p, const PolygonSet& q) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<WeightedSegment> s = detail::convolution_segments(p, q, detail::ConvolutionKind::Reduced);
+  auto low = [](const WeightedSegment& w) -> const RatPoint& {
+    return compare_xy(w.source, w.target) == Sign::Negative ? w.source : w.target;
+  };
+  std::sort(s.begin(), s.end(), [&](const WeightedSegment& a, const WeightedSegment& b) {
+    return compare_xy(low(a), low(b)) == Sign::Negative;
+  });
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, v < 10 ? "%.2f" : "%.1f", v);
@@ -202,9 +217,9 @@ int main(int argc, char** argv) {
   std::cout << "| pair | vertices |";
   for (const MsumColumn& c : msum_columns) std::cout << " msum " << c.name << " |";
   for (const auto& c : cgal_columns) std::cout << " CGAL " << c.first << " |";
-  std::cout << " msum ran | ratio slab/vertical | ratio RC/RC | msum best | CGAL best | ratio best/best | ratio auto/CGAL best | msum = CGAL |\n";
+  std::cout << " msum ran | ratio slab/vertical | ratio RC/RC | msum best | CGAL best | ratio best/best | ratio auto/CGAL best | RC segment floor | auto / floor | msum = CGAL |\n";
   std::cout << "|---|---:|";
-  for (std::size_t k = 0; k < msum_columns.size() + cgal_columns.size() + 7; ++k) std::cout << "---:|";
+  for (std::size_t k = 0; k < msum_columns.size() + cgal_columns.size() + 9; ++k) std::cout << "---:|";
   std::cout << ":---:|\n";
   for (const Pair& pr : pairs) {
     PolygonSet q;
@@ -219,6 +234,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> mine_err(msum_columns.size()), cgal_err(cgal_columns.size());
     std::vector<RatPolygonWithHoles> slab_out;
     std::string auto_ran = "—";
+    std::vector<double> floor;
     // Round-robin: every method once per round, so that machine noise hits all of them alike.
     // Each round starts at the next msum method: the first run after CGAL's pays for touching
     // memory again (measured: up to 2.5x on knife), and the median then ignores it.
@@ -230,6 +246,7 @@ int main(int argc, char** argv) {
         if (auto ms = time_msum(*p, q, msum_columns[c].options, out, &mine_err[c], c == 0 ? &auto_ran : nullptr))
           mine[c].push_back(*ms);
       }
+      floor.push_back(segment_floor_ms(*p, q));
       for (std::size_t c = 0; c < cgal_columns.size(); ++c) {
         if (!cgal_accepts(cgal_columns[c].second, holes) || !cgal_err[c].empty()) continue;
         const CgalSum s = isolated_cgal_sum(cp, cq, cgal_columns[c].second);
@@ -255,7 +272,8 @@ int main(int argc, char** argv) {
     for (std::size_t c = 0; c < theirs.size(); ++c) std::cout << " " << cell(theirs[c], cgal_err[c]) << " |";
     std::cout << " " << auto_ran << " | " << ratio(theirs[0], mine[1]) << " | " << ratio(theirs[2], mine[4]) << " | "
               << cell(mine_best) << " | " << cell(cgal_best) << " | " << ratio(cgal_best, mine_best) << " | "
-              << ratio(cgal_best, mine[0]) << " | " << same << " |\n";
+              << ratio(cgal_best, mine[0]) << " | " << cell(floor) << " | " << ratio(mine[0], floor) << " | " << same
+              << " |\n";
     for (std::size_t c = 0; c < msum_columns.size(); ++c) {
       if (!mine_err[c].empty()) std::cerr << pr.name << ": msum " << msum_columns[c].name << ": " << mine_err[c] << "\n";
     }

@@ -34,12 +34,16 @@ bool any_holes(const PolygonSet& s) {
   return false;
 }
 
-void run_sum(benchmark::State& state, std::shared_ptr<const Input> in, DecompositionMethod method, UnionMethod u) {
+SumOptions decomposition(DecompositionMethod method, UnionMethod u) {
   SumOptions options;
   options.method = SumMethod::Decomposition;
   options.decomposition_p.method = method;
   options.decomposition_q.method = method;
   options.union_method = u;
+  return options;
+}
+
+void run_sum(benchmark::State& state, std::shared_ptr<const Input> in, SumOptions options) {
   SumStats stats;
   for (auto _ : state) {
     Result<SumResult> r = minkowski_sum(in->p, in->q, options);
@@ -60,6 +64,18 @@ void run_sum(benchmark::State& state, std::shared_ptr<const Input> in, Decomposi
   state.counters["pred_filtered"] = static_cast<double>(stats.predicates_filtered);
   state.counters["pred_exact"] = static_cast<double>(stats.predicates_exact);
   state.counters["constructions"] = static_cast<double>(stats.constructions);
+  state.counters["segments"] = static_cast<double>(stats.input_segments);
+  state.counters["decomposed"] = stats.method_run == SumMethod::Decomposition ? 1 : 0;  // auto's choice
+}
+
+// auto and the two convolutions, named like the decompositions: BM_MinkowskiSum/auto/star/32.
+void register_methods(const std::string& family, std::size_t n, const std::shared_ptr<const Input>& in) {
+  for (SumMethod m : {SumMethod::Auto, SumMethod::ReducedConvolution, SumMethod::FullConvolution}) {
+    SumOptions options;
+    options.method = m;
+    const std::string name = "BM_MinkowskiSum/" + std::string(to_string(m)) + "/" + family + "/" + std::to_string(n);
+    benchmark::RegisterBenchmark(name.c_str(), run_sum, in, options)->Unit(benchmark::kMillisecond);
+  }
 }
 
 void register_pair(const std::string& family, std::size_t n, std::shared_ptr<const Input> in) {
@@ -74,9 +90,10 @@ void register_pair(const std::string& family, std::size_t n, std::shared_ptr<con
     for (const auto& [u, u_name] : unions) {
       const std::string name = "BM_MinkowskiSum/" + std::string(to_string(m)) + "-" + u_name + "/" + family + "/" +
                                std::to_string(n);
-      benchmark::RegisterBenchmark(name.c_str(), run_sum, in, m, u)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(name.c_str(), run_sum, in, decomposition(m, u))->Unit(benchmark::kMillisecond);
     }
   }
+  register_methods(family, n, in);
 }
 
 void register_generated() {
@@ -96,6 +113,26 @@ void register_generated() {
       in->q = gen::to_polygon_set(gen::generate(s.family, std::max(2, n / 4), 2));
       in->holes = any_holes(in->p) || any_holes(in->q);
       register_pair(gen::to_string(s.family), static_cast<std::size_t>(n), in);
+    }
+  // Large seeded pairs (two polygons of about n vertices each): auto and the small-side
+  // angle-bisector decomposition only. BM_MinkowskiSum/auto/random-large/1000 is the
+  // issue's "two random 1000-gons".
+  const std::vector<Sizes> large = {{gen::Family::RandomSimple, {250, 500, 1000}}, {gen::Family::Star, {250, 500, 1000}}};
+  for (const Sizes& s : large)
+    for (int n : s.sizes) {
+      auto in = std::make_shared<Input>();
+      in->p = gen::to_polygon_set(gen::generate(s.family, n, 3));
+      in->q = gen::to_polygon_set(gen::generate(s.family, n, 4));
+      const std::string family = std::string(gen::to_string(s.family)) + "-large";
+      const std::string name = "BM_MinkowskiSum/small-side-angle-bisector-dc/" + family + "/" + std::to_string(n);
+      benchmark::RegisterBenchmark(name.c_str(), run_sum, in,
+                                   decomposition(DecompositionMethod::SmallSideAngleBisector, UnionMethod::DivideConquer))
+          ->Unit(benchmark::kMillisecond);
+      // Only auto: the convolutions' arrangements there have millions of vertices (the reduced
+      // convolution of the random 500-gons took 107 s, the full 250-gons 27 s).
+      SumOptions automatic;
+      const std::string auto_name = "BM_MinkowskiSum/auto/" + family + "/" + std::to_string(n);
+      benchmark::RegisterBenchmark(auto_name.c_str(), run_sum, in, automatic)->Unit(benchmark::kMillisecond);
     }
 }
 

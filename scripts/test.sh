@@ -43,3 +43,7 @@ fi
 # Every other test last, so that ctest's summary closes the output.
 ctest --test-dir build/test --output-on-failure -j"$(nproc)" --timeout 1800
 step "tests (build/test)"
+# The paper's experiments on small inputs (docs/experiments.md), so that their code cannot rot.
+bash scripts/experiments/deps.sh
+python3 scripts/experiments/run.py all --quick --msum build/test/msum --out build/test/experiments
+step "experiments --quick (docs/experiments.md)"

@@ -30,6 +30,7 @@ class Context:
         self.repeat, self.timeout = repeat, timeout
         self.inputs = os.path.join(out, "inputs")
         os.makedirs(self.inputs, exist_ok=True)
+        self.failures = []  # (what, status) of every msum call that did not give a result
         self.root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
     def path(self, relative):
@@ -41,6 +42,9 @@ class Context:
         name = f"{family}-{size}-s{seed}" + (f"-x{scale}" if scale else "") + ".dat"
         target = os.path.join(self.inputs, name)
         if not os.path.exists(target):
+            if not os.access(self.gen, os.X_OK):
+                raise SystemExit(f"run.py: no {self.gen} (configure with -DMSUM_BUILD_BENCH=ON and build "
+                                 "msum_experiments_gen)")
             args = [self.gen, family, str(size), str(seed)] + ([str(scale)] if scale else [])
             done = subprocess.run(args, capture_output=True, text=True, check=True)
             with open(target, "w", encoding="utf-8") as f:
@@ -53,10 +57,12 @@ class Context:
         args += ["--decomposition", dp] if dq is None else ["--decomposition-p", dp, "--decomposition-q", dq]
         args += ["--timeout", str(self.timeout)] + list(extra)
         done = subprocess.run(args, capture_output=True, text=True)
-        if done.returncode == 5:
-            return {"status": f"timeout {self.timeout} s"}
         if done.returncode != 0:
-            return {"status": f"exit {done.returncode}: {done.stderr.strip()[:200]}"}
+            status = (f"timeout {self.timeout:g} s" if done.returncode == 5
+                      else f"exit {done.returncode}: {done.stderr.strip()[:200]}")
+            self.failures.append((" ".join(args[1:]), status))
+            progress(f"  -> {status}")
+            return {"status": status}
         result = json.loads(done.stdout)
         result["status"] = "ok"
         return result
@@ -67,20 +73,59 @@ class Context:
                 "--timeout", str(self.timeout)] + list(extra)
         done = subprocess.run(args, capture_output=True, text=True)
         if done.returncode != 0:
+            self.failures.append((" ".join(args[1:]), f"exit {done.returncode}"))
             return {"status": f"exit {done.returncode}"}
         metrics = json.loads(done.stdout)["metrics"]
         metrics["status"] = "ok"
         return metrics
 
     def cgal_time(self, a, b, method, repeat=None):
-        """Median ms of a CGAL method (msum_experiments_cgal), or None without the helper."""
+        """(median ms, "ok") of a CGAL method (msum_experiments_cgal), or (None, why) without the
+        helper, past the time limit (which covers all repeats) or where CGAL does not take the input
+        (holes for SSAB, several polygons): CGAL's limits, not failures of the experiment."""
         if not self.cgal:
-            return None
-        done = subprocess.run([self.cgal, a, b, method, str(repeat or self.repeat)], capture_output=True, text=True,
-                              timeout=max(60, 20 * self.timeout))
+            return None, "not timed"
+        try:
+            done = subprocess.run([self.cgal, a, b, method, str(repeat or self.repeat)], capture_output=True,
+                                  text=True, timeout=self.timeout)
+        except subprocess.TimeoutExpired:
+            progress(f"  -> CGAL {method}: timeout {self.timeout:g} s")
+            return None, f"timeout {self.timeout:g} s"
         if done.returncode != 0:
-            return None
-        return json.loads(done.stdout)["ms_median"]
+            why = done.stderr.strip().removeprefix("msum_experiments_cgal: ")
+            progress(f"  -> CGAL {method}: {why}")
+            return None, why
+        return json.loads(done.stdout)["ms_median"], "ok"
+
+
+# msum decomposition -> the CGAL 5.5 decomposition strategy that does the same job.
+CGAL_COUNTERPARTS = {
+    "slab": "cgal-vertical", "small-side-angle-bisector": "cgal-ssab", "hertel-mehlhorn": "cgal-hertel-mehlhorn",
+    "naive-triangulation": "cgal-triangulation",
+}
+
+
+def cgal_rows(ctx, name, label, p, q, decompositions):
+    """CSV rows of CGAL's whole-sum times for the counterparts of `decompositions`, plus CGAL's
+    reduced convolution (no msum counterpart yet); none without the CGAL helper."""
+    rows = []
+    if not ctx.cgal:
+        return rows
+    methods = [CGAL_COUNTERPARTS[d] for d in decompositions if d in CGAL_COUNTERPARTS] + ["cgal-reduced-convolution"]
+    for method in methods:
+        progress(f"{name}: {label}: CGAL {method}")
+        ms, status = ctx.cgal_time(p, q, method)
+        rows.append({"pair": label, "decomposition": method, "union": "cgal", "status": status,
+                     "ms_median": "" if ms is None else ms})
+    return rows
+
+
+def cgal_note(rows):
+    """One sentence of CGAL's times for a table's note."""
+    if not rows:
+        return ""
+    parts = [f"{r['decomposition'][5:]} {fmt(r['ms_median']) if r['status'] == 'ok' else r['status']}" for r in rows]
+    return f" CGAL 5.5, whole sum (ms, median): {', '.join(parts)}."
 
 
 def bench_row(result):

@@ -36,7 +36,8 @@ def run(ctx):
     width = 0.27
     for k, u in enumerate(UNIONS):
         ax.bar([i + (k - 1) * width for i in range(len(METHODS))],
-               [next(r["ms_median"] for r in rows if r["decomposition"] == m and r["union"] == u) for m in METHODS],
+               [next((r["ms_median"] for r in rows if r["decomposition"] == m and r["union"] == u
+                      and r["status"] == "ok"), 0) for m in METHODS],
                width, label=f"{u} union")
     ax.set_xticks(range(len(METHODS)))
     ax.set_xticklabels([f"{m}\nΣd²={b[1]}, {b[2]} pieces" for m, b in zip(METHODS, body)], fontsize=8)

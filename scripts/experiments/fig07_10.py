@@ -14,11 +14,7 @@ DECOMPOSITIONS = [
     "small-side-angle-bisector", "mixed",
 ]
 UNIONS = ["arrangement", "incremental", "divide-conquer"]
-# msum decomposition -> the CGAL decomposition strategy that does the same job (CGAL has no others).
-CGAL_COUNTERPARTS = {
-    "slab": "cgal-vertical", "small-side-angle-bisector": "cgal-ssab", "hertel-mehlhorn": "cgal-hertel-mehlhorn",
-    "naive-triangulation": "cgal-triangulation",
-}
+CGAL_COUNTERPARTS = common.CGAL_COUNTERPARTS
 
 
 def inputs(ctx):
@@ -54,15 +50,15 @@ def run(ctx):
                 row.update(common.bench_row(r))
                 rows.append(row)
             if d in CGAL_COUNTERPARTS and ctx.cgal:
-                ms = ctx.cgal_time(p, q, CGAL_COUNTERPARTS[d])
+                ms, status = ctx.cgal_time(p, q, CGAL_COUNTERPARTS[d])
                 rows.append({"figure": fig, "pair": label, "p": os.path.basename(p), "q": os.path.basename(q),
-                             "decomposition": CGAL_COUNTERPARTS[d], "union": "cgal", "status": "ok" if ms else "failed",
+                             "decomposition": CGAL_COUNTERPARTS[d], "union": "cgal", "status": status,
                              "ms_median": ms if ms is not None else ""})
         if ctx.cgal:
-            ms = ctx.cgal_time(p, q, "cgal-reduced-convolution")
+            ms, status = ctx.cgal_time(p, q, "cgal-reduced-convolution")
             rows.append({"figure": fig, "pair": label, "p": os.path.basename(p), "q": os.path.basename(q),
-                         "decomposition": "cgal-reduced-convolution", "union": "cgal",
-                         "status": "ok" if ms else "failed", "ms_median": ms if ms is not None else ""})
+                         "decomposition": "cgal-reduced-convolution", "union": "cgal", "status": status,
+                         "ms_median": ms if ms is not None else ""})
     common.write_csv(ctx, NAME, rows)
     tables(ctx, rows, decompositions)
     plot(ctx, rows, decompositions)

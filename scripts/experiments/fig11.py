@@ -14,7 +14,7 @@ UNIONS = ["incremental", "divide-conquer"]
 
 def run(ctx):
     if ctx.quick:
-        p, label = ctx.path("tests/data/countries/SYR.geojson"), "SYR + ISR"
+        p, label = ctx.path("tests/data/countries/AUT.geojson"), "AUT (244) + ISR (43)"
         decompositions = ["min-convex", "angle-bisector", "kd", "small-side-angle-bisector"]
     else:
         p, label = ctx.path("scripts/experiments/data/IND-mainland.geojson"), "IND mainland (858) + ISR (43)"
@@ -27,7 +27,7 @@ def run(ctx):
             row = {"pair": label, "decomposition": d, "union": u}
             row.update(common.bench_row(ctx.bench(p, q, d, union=u)))
             rows.append(row)
-    common.write_csv(ctx, NAME, rows)
+    cgal = common.cgal_rows(ctx, NAME, label, p, q, decompositions)
     body = []
     for d in decompositions:
         mine = {r["union"]: r for r in rows if r["decomposition"] == d}
@@ -39,7 +39,10 @@ def run(ctx):
     header = ["decomposition", "pieces P", "pieces Q"]
     for u in UNIONS:
         header += [f"{u}: decompose ms", f"{u}: union ms", f"{u}: total ms"]
-    common.write_table(ctx, NAME, header, body, f"{label}; total = median of {ctx.repeat} runs, stages from the last.")
+    common.write_table(ctx, NAME, header, body, f"{label}; total = median of {ctx.repeat} runs, stages from the last."
+                       + common.cgal_note(cgal))
+    rows += cgal
+    common.write_csv(ctx, NAME, rows)
     plt = common.pyplot()
     fig, axes = plt.subplots(1, len(UNIONS), figsize=(12, 4), sharey=True)
     for ax, u in zip(axes, UNIONS):

@@ -11,7 +11,7 @@ UNIONS = ["incremental", "divide-conquer"]
 
 def run(ctx):
     if ctx.quick:
-        pairs = [("ZAF + star 16", ctx.path("tests/data/countries/ZAF.geojson"), ctx.generate("star", 8, ctx.seed))]
+        pairs = [("SVN (69) + star 16", ctx.path("tests/data/countries/SVN.geojson"), ctx.generate("star", 8, ctx.seed))]
     else:
         pairs = [("CHL mainland (510) + star 24", ctx.path("scripts/experiments/data/CHL-mainland.geojson"),
                   ctx.generate("star", 12, ctx.seed)),
@@ -25,7 +25,9 @@ def run(ctx):
                 row = {"pair": label, "decomposition": d, "union": u}
                 row.update(common.bench_row(ctx.bench(p, q, d, union=u)))
                 rows.append(row)
-    common.write_csv(ctx, NAME, rows)
+    cgal = []
+    for label, p, q in pairs:
+        cgal += common.cgal_rows(ctx, NAME, label, p, q, DECOMPOSITIONS)
     body = []
     for label, _, _ in pairs:
         base = {u: next(r for r in rows if r["pair"] == label and r["decomposition"] == "angle-bisector"
@@ -43,7 +45,9 @@ def run(ctx):
     header = ["pair", "decomposition"]
     for u in UNIONS:
         header += [f"{u}: pieces P", f"{u}: decompose ms", f"{u}: union ms", f"{u}: union / AB's"]
-    common.write_table(ctx, NAME, header, body, f"Stage times of the last of {ctx.repeat} runs.")
+    common.write_table(ctx, NAME, header, body, f"Stage times of the last of {ctx.repeat} runs." + common.cgal_note(cgal))
+    rows += cgal
+    common.write_csv(ctx, NAME, rows)
     plt = common.pyplot()
     fig, axes = plt.subplots(1, len(pairs), figsize=(6 * len(pairs), 3.8), squeeze=False)
     short = ["AB", "min-length AB", "improved AB", "reflex AB", "small-side AB"]

@@ -15,6 +15,7 @@ import os
 import sys
 
 import common
+import covering
 import fig05
 import fig07_10
 import fig11
@@ -24,7 +25,7 @@ import fig15
 import fig16
 import mixed_cost
 
-EXPERIMENTS = {m.NAME: m for m in [fig05, fig07_10, fig11, fig12_13, fig14, fig15, fig16, mixed_cost]}
+EXPERIMENTS = {m.NAME: m for m in [fig05, fig07_10, fig11, fig12_13, fig14, fig15, fig16, mixed_cost, covering]}
 
 
 def main():
@@ -54,11 +55,7 @@ def main():
         print(f"run.py: no msum binary at {msum} (build it, or pass --msum PATH)", file=sys.stderr)
         return 2
     tools = os.path.join(os.path.dirname(msum), "bench", "experiments")
-    gen = os.path.join(tools, "msum_experiments_gen")
-    if not os.access(gen, os.X_OK):
-        print(f"run.py: no {gen} (configure with -DMSUM_BUILD_BENCH=ON and build msum_experiments_gen)",
-              file=sys.stderr)
-        return 2
+    gen = os.path.join(tools, "msum_experiments_gen")  # checked when first needed (fig05 does without)
     cgal = args.cgal if args.cgal else os.path.join(tools, "msum_experiments_cgal")
     if cgal == "none" or not os.access(cgal, os.X_OK):
         cgal = None
@@ -74,7 +71,12 @@ def main():
         EXPERIMENTS[name].run(ctx)
         common.progress(f"{name}: done in {timer.seconds():.1f} s")
     common.progress(f"all done in {total.seconds():.1f} s")
-    return 0
+    # Timeouts are results of a full run (a slow dynamic program); with --quick, or any other
+    # failure, something broke.
+    broken = [f for f in ctx.failures if args.quick or not f[1].startswith("timeout")]
+    for what, status in ctx.failures:
+        common.progress(f"{'FAILED' if (what, status) in broken else 'timed out'}: msum {what}: {status}")
+    return 1 if broken else 0
 
 
 if __name__ == "__main__":

@@ -36,9 +36,6 @@ def inputs(ctx):
 
 def run(ctx):
     decompositions = DECOMPOSITIONS
-    if ctx.quick:  # the triangulation dynamic programs and the arrangement of their hexagons dominate
-        decompositions = ["naive-triangulation", "min-convex", "slab", "angle-bisector", "kd",
-                          "small-side-angle-bisector"]
     rows = []
     for fig, label, p, q in inputs(ctx):
         for d in decompositions:

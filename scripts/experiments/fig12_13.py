@@ -28,7 +28,7 @@ def run(ctx):
     measure(ctx, f"fig12: knife {teeth} teeth + comb 32", p, q, KNIFE_WIDTH, rows)
     # Fig. 13: P has 10 teeth (22 vertices), Q is a random 40-gon of growing radius.
     p = ctx.generate("paper-knife", 6 if ctx.quick else 10, ctx.seed, KNIFE_WIDTH)
-    scales = [50, 500, 5000] if ctx.quick else [20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000]
+    scales = [50, 500, 5000] if ctx.quick else [20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000]
     for s in scales:
         q = ctx.generate("random", 20 if ctx.quick else 40, ctx.seed + 1, s)
         measure(ctx, "fig13", p, q, s, rows)

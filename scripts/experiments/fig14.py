@@ -104,6 +104,8 @@ def run(ctx):
     xs = [r["average_length"] for r in rows]
     ys = [r["intersections_per_segment"] for r in rows]
     slope, intercept, r2 = fit(xs, ys)
+    positive = [(x, y) for x, y in zip(xs, ys) if y > 0]
+    exponent, _, r2_log = fit([math.log(x) for x, _ in positive], [math.log(y) for _, y in positive])
     body = []
     for pick in ("shortest", "longest"):
         for l in ls:
@@ -112,7 +114,8 @@ def run(ctx):
                 body.append([pick, l, sum(r["average_length"] for r in mine) / len(mine),
                              sum(r["intersections_per_segment"] for r in mine) / len(mine), len(mine)])
     common.write_table(ctx, NAME, ["pick", "l", "average length", "I / S", "runs"], body,
-                       f"Least-squares line: I/|S| = {slope:.4f} x length + {intercept:.2f}, R² = {r2:.3f}.")
+                       f"Least-squares line: I/S = {slope:.4f} × length {intercept:+.2f}, R² = {r2:.3f}. "
+                       f"Power law fitted on log-log axes: I/S ∝ length^{exponent:.2f}, R² = {r2_log:.3f}.")
     plt = common.pyplot()
     fig, ax = plt.subplots(figsize=(6, 4))
     for pick, marker in (("shortest", "v"), ("longest", "o")):

@@ -5,7 +5,7 @@
 # For the naive triangulation, the minimum sum-of-squared-degrees triangulation and the minimum
 # convex decomposition: the sum of squared degrees, the piece count, the maximum degree and the
 # time of the sum with the convex 4-gon examples/fig5_q.dat under each union (msum bench, median
-# of REPEAT runs). Usage: scripts/fig5.sh [BUILD_DIR] [REPEAT]
+# of REPEAT runs, at least 21). Usage: scripts/fig5.sh [BUILD_DIR] [REPEAT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}

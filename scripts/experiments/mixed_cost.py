@@ -54,6 +54,15 @@ def spearman(xs, ys):
     return num / den if den else float("nan")
 
 
+ABBREVIATIONS = {"angle-bisector": "AB", "kd": "KD", "min-convex": "min-convex", "min-length-convex": "min-length",
+                 "small-side-angle-bisector": "small-side AB", "min-length-angle-bisector": "min-length AB",
+                 "mixed": "mixed"}
+
+
+def short(row):
+    return f"{ABBREVIATIONS[row['decomposition_p']]} / {ABBREVIATIONS[row['decomposition_q']]}"
+
+
 def run(ctx):
     methods = METHODS[:3] if ctx.quick else METHODS
     rows = []
@@ -95,13 +104,17 @@ def run(ctx):
             fastest = by_time[0]
             summary[u].append(rho)
             line += [f"{rho:.2f}"] + ([f"{rho_v:.2f}"] if u == "arrangement" else [])
-            line += [f"{best_cost['decomposition_p']} / {best_cost['decomposition_q']}: rank {rank} of {len(mine)},"
+            line += [f"{short(best_cost)}: rank {rank} of {len(mine)},"
                      f" {best_cost['ms_median'] / fastest['ms_median']:.2f}× the fastest"]
+            mixed = next((r for r in mine if r["decomposition_p"] == "mixed"), None)
+            by_cost = sorted(mine, key=lambda r: r["cost"])
+            line += [f"{short(fastest)}", f"c rank {by_cost.index(mixed) + 1}, time rank {by_time.index(mixed) + 1}"
+                     if mixed else "—"]
         body.append(line)
     header = ["input pair"]
     for u in UNIONS:
         header += [f"{u}: ρ(c, time)"] + ([f"{u}: ρ(c, arr. vertices)"] if u == "arrangement" else [])
-        header += [f"{u}: least-c pair by time"]
+        header += [f"{u}: least-c pair by time", f"{u}: fastest pair", f"{u}: mixed / mixed"]
     note = "; ".join(f"{u} union: median ρ(c, time) = {sorted(v)[len(v) // 2]:.2f}" for u, v in summary.items())
     common.write_table(ctx, NAME, header, body, note + f". {len(methods)}² + 1 decomposition pairs per input pair.")
     plt = common.pyplot()

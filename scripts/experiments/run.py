@@ -3,7 +3,8 @@
 """Usage: python3 scripts/experiments/run.py NAME|all [--out DIR] [--quick] [--msum PATH] [--seed N]
                                           [--repeat K] [--timeout S] [--cgal PATH|none]
 
-NAME is one of the experiments listed by --list (or several, comma-separated). Results go to DIR
+NAME is one of the experiments listed by --list (or several, comma-separated; a figure number
+such as fig13 names the experiment that contains it). Results go to DIR
 (default out/experiments): NAME.csv (raw measurements), NAME.png (the plot) and NAME.md (the table
 of docs/experiments.md), generated inputs under DIR/inputs. --quick runs small inputs with one
 repeat, for CI. msum_experiments_gen (and msum_experiments_cgal, if it was built with
@@ -26,6 +27,10 @@ import fig16
 import mixed_cost
 
 EXPERIMENTS = {m.NAME: m for m in [fig05, fig07_10, fig11, fig12_13, fig14, fig15, fig16, mixed_cost, covering]}
+# The paper's figure numbers, for those who ask for one figure of a combined experiment.
+ALIASES = {"fig5": "fig05", "fig7": "fig07_10", "fig8": "fig07_10", "fig9": "fig07_10", "fig10": "fig07_10",
+           "fig07": "fig07_10", "fig08": "fig07_10", "fig09": "fig07_10", "fig12": "fig12_13", "fig13": "fig12_13",
+           "mixed": "mixed_cost", "question3": "covering"}
 
 
 def main():
@@ -44,7 +49,8 @@ def main():
         for name, module in EXPERIMENTS.items():
             print(f"{name}: {module.TITLE}")
         return 0
-    names = list(EXPERIMENTS) if args.name == "all" else args.name.split(",")
+    names = list(EXPERIMENTS) if args.name == "all" else [ALIASES.get(n, n) for n in args.name.split(",")]
+    names = list(dict.fromkeys(names))
     unknown = [n for n in names if n not in EXPERIMENTS]
     if unknown:
         print(f"run.py: unknown experiment {', '.join(unknown)} (the experiments: {', '.join(EXPERIMENTS)})",

@@ -140,8 +140,8 @@ def run(ctx):
     header.append("same exact area")
     common.write_table(ctx, NAME, header, body, f"Sum times: median of {ctx.repeat} runs, pieces given (none).")
     plt = common.pyplot()
-    fig, ax = plt.subplots(figsize=(8, 3.8))
-    labels = [f"{b[0]}\n{b[1]}" for b in body]
+    fig, ax = plt.subplots(figsize=(13, 4))
+    labels = [f"{b[0]}\nfrom {b[1]}" for b in body]
     width = 0.2
     k = 0
     for u in UNIONS:

@@ -53,10 +53,23 @@ class Context:
 
     def bench(self, a, b, dp, dq=None, union="divide-conquer", repeat=None, extra=()):
         """One `msum bench` line as a dict; on a failure or the time limit, {"status": ...}."""
-        args = [self.msum, "bench", a, b, "--union", union, "--repeat", str(repeat or self.repeat)]
+        # --method decomposition: the decompositions asked for, whatever `auto` would choose.
+        args = [self.msum, "bench", a, b, "--method", "decomposition", "--union", union,
+                "--repeat", str(repeat or self.repeat)]
         args += ["--decomposition", dp] if dq is None else ["--decomposition-p", dp, "--decomposition-q", dq]
-        args += ["--timeout", str(self.timeout)] + list(extra)
+        return self._bench(args + ["--timeout", str(self.timeout)] + list(extra))
+
+    def bench_method(self, a, b, method, repeat=None):
+        """`msum bench --method METHOD` (auto, reduced-convolution, full-convolution); a method this
+        msum build does not have gives {"status": "not in this build"}, not a failure."""
+        args = [self.msum, "bench", a, b, "--method", method, "--repeat", str(repeat or self.repeat),
+                "--timeout", str(self.timeout)]
+        return self._bench(args, absent_ok=True)
+
+    def _bench(self, args, absent_ok=False):
         done = subprocess.run(args, capture_output=True, text=True)
+        if absent_ok and done.returncode == 2 and "not implemented" in done.stderr:
+            return {"status": "not in this build"}
         if done.returncode != 0:
             status = (f"timeout {self.timeout:g} s" if done.returncode == 5
                       else f"exit {done.returncode}: {done.stderr.strip()[:200]}")

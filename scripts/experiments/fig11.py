@@ -12,14 +12,18 @@ DECOMPOSITIONS = [
 UNIONS = ["incremental", "divide-conquer"]
 
 
-def run(ctx):
-    if ctx.quick:
-        p, label = ctx.path("tests/data/countries/AUT.geojson"), "AUT (244) + ISR (43)"
-        decompositions = ["min-convex", "angle-bisector", "kd", "small-side-angle-bisector"]
-    else:
-        p, label = ctx.path("scripts/experiments/data/IND-mainland.geojson"), "IND mainland (858) + ISR (43)"
-        decompositions = DECOMPOSITIONS
+def inputs(ctx):
+    """[(label, P, Q)]: the large border (a smaller one with --quick) and Israel."""
     q = ctx.path("tests/data/countries/ISR.geojson")
+    if ctx.quick:
+        return [("AUT (244) + ISR (43)", ctx.path("tests/data/countries/AUT.geojson"), q)]
+    return [("IND mainland (858) + ISR (43)", ctx.path("scripts/experiments/data/IND-mainland.geojson"), q)]
+
+
+def run(ctx):
+    [(label, p, q)] = inputs(ctx)
+    decompositions = ["min-convex", "angle-bisector", "kd", "small-side-angle-bisector"] if ctx.quick \
+        else DECOMPOSITIONS
     rows = []
     for d in decompositions:
         for u in UNIONS:

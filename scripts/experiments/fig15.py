@@ -10,6 +10,13 @@ PAIRS = [("chain", "concave chains (82) + 30-gon"), ("comb", "teeth + teeth"),
          ("random2", "teeth (knife_part1) + concave chains (mchain)")]
 
 
+def inputs(ctx):
+    """[(label, P, Q)] as file specs (the two polygons of each bench file)."""
+    f = lambda name: ctx.path(f"tests/data/cgal/bench/{name}.dat")  # noqa: E731
+    return [(f"{name}.dat: {what}", f(name) + ":1", f(name) + ":2") for name, what in
+            (PAIRS[:1] if ctx.quick else PAIRS)]
+
+
 def run(ctx):
     pairs = PAIRS[:1] if ctx.quick else PAIRS
     unions = ["divide-conquer"] if ctx.quick else UNIONS

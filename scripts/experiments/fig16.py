@@ -9,14 +9,18 @@ DECOMPOSITIONS = ["angle-bisector", "min-length-angle-bisector", "improved-angle
 UNIONS = ["incremental", "divide-conquer"]
 
 
-def run(ctx):
+def inputs(ctx):
+    """[(label, P, Q)]: the borders and their stars (a small border with --quick)."""
     if ctx.quick:
-        pairs = [("SVN (69) + star 16", ctx.path("tests/data/countries/SVN.geojson"), ctx.generate("star", 8, ctx.seed))]
-    else:
-        pairs = [("CHL mainland (510) + star 24", ctx.path("scripts/experiments/data/CHL-mainland.geojson"),
-                  ctx.generate("star", 12, ctx.seed)),
-                 ("NOR mainland (1063) + star 16", ctx.path("scripts/experiments/data/NOR-mainland.geojson"),
-                  ctx.generate("star", 8, ctx.seed + 1))]
+        return [("SVN (69) + star 16", ctx.path("tests/data/countries/SVN.geojson"), ctx.generate("star", 8, ctx.seed))]
+    return [("CHL mainland (510) + star 24", ctx.path("scripts/experiments/data/CHL-mainland.geojson"),
+             ctx.generate("star", 12, ctx.seed)),
+            ("NOR mainland (1063) + star 16", ctx.path("scripts/experiments/data/NOR-mainland.geojson"),
+             ctx.generate("star", 8, ctx.seed + 1))]
+
+
+def run(ctx):
+    pairs = inputs(ctx)
     rows = []
     for label, p, q in pairs:
         for d in DECOMPOSITIONS:

@@ -16,6 +16,7 @@ import os
 import sys
 
 import common
+import convolution
 import covering
 import fig05
 import fig07_10
@@ -26,7 +27,7 @@ import fig15
 import fig16
 import mixed_cost
 
-EXPERIMENTS = {m.NAME: m for m in [fig05, fig07_10, fig11, fig12_13, fig14, fig15, fig16, mixed_cost, covering]}
+EXPERIMENTS = {m.NAME: m for m in [fig05, fig07_10, fig11, fig12_13, fig14, fig15, fig16, mixed_cost, covering, convolution]}
 # The paper's figure numbers, for those who ask for one figure of a combined experiment.
 ALIASES = {"fig5": "fig05", "fig7": "fig07_10", "fig8": "fig07_10", "fig9": "fig07_10", "fig10": "fig07_10",
            "fig07": "fig07_10", "fig08": "fig07_10", "fig09": "fig07_10", "fig12": "fig12_13", "fig13": "fig12_13",

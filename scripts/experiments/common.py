@@ -105,7 +105,7 @@ class Context:
             progress(f"  -> CGAL {method}: timeout {self.timeout:g} s")
             return None, f"timeout {self.timeout:g} s"
         if done.returncode != 0:
-            why = done.stderr.strip().removeprefix("msum_experiments_cgal: ")
+            why = done.stderr.strip().removeprefix("msum_experiments_cgal: ") or f"exit {done.returncode}"
             progress(f"  -> CGAL {method}: {why}")
             return None, why
         return json.loads(done.stdout)["ms_median"], "ok"

@@ -43,8 +43,7 @@ class CollisionTest {
   };
   bool boundaries_meet(const RatPoint& z);
 
-  const PolygonSet& p_;
-  const PolygonSet& q_;
+  PolygonSet p_, q_;  // copies (O(m + n)): a test never outlives its operands
   std::vector<Edge> p_edges_, q_edges_, b_boxes_;  // b_boxes_: Q's edges with the boxes of z - Q
   std::vector<const Edge*> active_p_, active_b_;
 };

@@ -71,9 +71,12 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   // `auto` chooses the method, and for a decomposition the decompositions, per pair.
   SumOptions run = options;
   std::optional<detail::AutoChoice> choice;
+  double ms_choice = 0;  // generating the reduced convolution and estimating its crossings
   if (options.method == SumMethod::Auto) {
+    const auto t_choice = std::chrono::steady_clock::now();
     const Stage stage("choosing a method");
     choice = detail::choose_method(p_filled, q_filled);
+    ms_choice = detail::ms_since(t_choice);
     run.method = choice->method;
     stats.auto_cost_convolution = choice->convolution_cost;
     stats.auto_cost_decomposition = choice->decomposition_cost;
@@ -84,6 +87,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   if (is_convolution(run.method)) {
     detail::sum_by_convolution(p_filled, q_filled, run.method, options.keep_details, result,
                                choice && !choice->segments.empty() ? &choice->segments : nullptr);
+    stats.ms_convex_sums += ms_choice;  // auto generated the segments
   } else {
     stats.decomposition_p_run = run.decomposition_p.method;
     stats.decomposition_q_run = run.decomposition_q.method;

@@ -25,6 +25,7 @@ struct BenchArgs {
   InputOptions input;
   int repeat = 5;
   std::string op;  ///< a Boolean operation to time instead of the sum
+  bool tight = false;  ///< --tight: time the sum with its tight set
 };
 
 double median(std::vector<double> v) {
@@ -67,6 +68,9 @@ nlohmann::ordered_json measurements(const BenchArgs& args, const SumOptions& o, 
   j["input_vertices_q"] = input_vertex_count(in.mapping, 1);
   j["output_polygons"] = sum.size();
   j["area"] = to_exact_string(area(sum));
+  j["tight"] = r.has_tight_set;
+  j["tight_points"] = r.tight.points.size();
+  j["tight_segments"] = r.tight.segments.size();
   // Every SumStats field, by the one list of them (sum.hpp, visit_stats).
   visit_stats(s, [&](const char* key, const auto& value) {
     if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
@@ -142,6 +146,7 @@ int run_bench(const BenchArgs& args) {
 
   SumOptions sum_options = options.value();
   sum_options.force_rational = force_rational(args.input);
+  sum_options.tight_set = args.tight;
   std::vector<double> ms;
   std::optional<SumResult> last;
   Stage timing("timing", "run");
@@ -173,6 +178,7 @@ Command add_bench_command(CLI::App& app) {
       ->type_name("K")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  cmd->add_flag("--tight", args->tight, "Time the sum with its tight set (ms_tight: the tight set's own part)");
   cmd->add_option("--op", args->op, "Time the Boolean operation NAME (union, intersection, difference, xor) instead of the sum")
       ->type_name("NAME");
   add_input_options(*cmd, args->input);

@@ -35,9 +35,45 @@ std::vector<char> reduced_faces(const PlanarMap& map, const PolygonSet& p, const
   return in;
 }
 
+// The convolution's planar map and which of its faces are in P + Q.
+struct ConvolutionMap {
+  PlanarMap map;
+  std::vector<char> in;
+};
+
+ConvolutionMap convolution_map(const PolygonSet& p, const PolygonSet& q, const std::vector<WeightedSegment>& segments,
+                               bool full, bool keep_cancelled, SumStats& stats) {
+  const Stage stage("building the arrangement of the convolution");
+  PlanarMapOptions map_options;
+  // Both sides of a cancelled edge are in the sum; the tight set needs them (tight segments are
+  // where segments run both ways).
+  map_options.drop_cancelled = !keep_cancelled;
+  ConvolutionMap out{PlanarMap(segments, map_options), {}};
+  if (full) {
+    // The winding number of the convolution cycles is positive exactly on P + Q.
+    MSUM_CHECK(out.map.windings_defined());
+    out.in.assign(out.map.faces().size(), 0);
+    for (std::uint32_t f = 1; f < out.in.size(); ++f) out.in[f] = out.map.winding(f, 0) > 0;
+  } else {
+    out.in = reduced_faces(out.map, p, q, stats);
+  }
+  return out;
+}
+
+// int P + Q is the union of the open sums of convex pieces of P and Q (any decomposition: slab
+// takes holes), so those sums decide the candidates that the map offers.
+TightSet tight_of(const ConvolutionMap& cm, const PolygonSet& p, const PolygonSet& q,
+                  const std::vector<ConvexPiece>* sums, bool full) {
+  if (sums) return tight_set_of_map(cm.map, cm.in, *sums, /*both_ways_only=*/!full);
+  DecompositionOptions slab;
+  slab.method = DecompositionMethod::Slab;
+  const Decomposition dp = decompose(p, slab).take(), dq = decompose(q, slab).take();
+  return tight_set_of_map(cm.map, cm.in, all_convex_sums(dp.pieces, dq.pieces), /*both_ways_only=*/!full);
+}
+
 }  // namespace
 
-void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod method, bool keep_details,
+void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod method, const SumOptions& options,
                         SumResult& result, std::vector<WeightedSegment>* given) {
   SumStats& stats = result.stats;
   const bool full = method == SumMethod::FullConvolution;
@@ -53,31 +89,34 @@ void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod meth
   stats.ms_convex_sums = ms_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  const Stage stage("building the arrangement of the convolution");
-  PlanarMapOptions map_options;
-  map_options.drop_cancelled = true;  // both sides of a cancelled edge are in the sum
-  const PlanarMap map(segments, map_options);
+  const ConvolutionMap cm = convolution_map(p, q, segments, full, options.tight_set, stats);
   segments = {};
-  stats.arrangement_vertices = map.vertex_count();
-  stats.arrangement_edges = map.edge_count();
-  stats.arrangement_faces = map.bounded_face_count();
-  if (keep_details) {
-    const std::vector<RatPoint>& v = map.vertices();
-    for (std::uint32_t h = 0; h < map.halfedges().size(); h += 2) {
-      result.arrangement_edges.emplace_back(v[map.halfedges()[h].origin], v[map.target(h)]);
+  stats.arrangement_vertices = cm.map.vertex_count();
+  stats.arrangement_edges = cm.map.edge_count();
+  stats.arrangement_faces = cm.map.bounded_face_count();
+  if (options.keep_details) {
+    const std::vector<RatPoint>& v = cm.map.vertices();
+    for (std::uint32_t h = 0; h < cm.map.halfedges().size(); h += 2) {
+      result.arrangement_edges.emplace_back(v[cm.map.halfedges()[h].origin], v[cm.map.target(h)]);
     }
   }
-  std::vector<char> in;
-  if (full) {
-    // The winding number of the convolution cycles is positive exactly on P + Q.
-    MSUM_CHECK(map.windings_defined());
-    in.assign(map.faces().size(), 0);
-    for (std::uint32_t f = 1; f < in.size(); ++f) in[f] = map.winding(f, 0) > 0;
-  } else {
-    in = reduced_faces(map, p, q, stats);
-  }
-  result.polygons = map.region_polygons(in);
+  result.polygons = cm.map.region_polygons(cm.in);
   stats.ms_union = ms_since(t0);
+
+  if (options.tight_set) {
+    t0 = std::chrono::steady_clock::now();
+    const Stage tight("computing the tight set");
+    result.tight = tight_of(cm, p, q, nullptr, full);
+    result.has_tight_set = true;
+    stats.ms_tight = ms_since(t0);
+  }
+}
+
+TightSet tight_set_by_convolution(const PolygonSet& p, const PolygonSet& q, const std::vector<ConvexPiece>* sums) {
+  SumStats scratch;
+  const std::vector<WeightedSegment> segments = convolution_segments(p, q, ConvolutionKind::Reduced);
+  const ConvolutionMap cm = convolution_map(p, q, segments, /*full=*/false, /*keep_cancelled=*/true, scratch);
+  return tight_of(cm, p, q, sums, /*full=*/false);
 }
 
 }  // namespace msum::detail

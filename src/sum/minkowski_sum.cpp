@@ -85,8 +85,11 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   stats.method_run = run.method;
   std::vector<ConvexPiece> sums;  // the decomposition methods' convex sums
   if (is_convolution(run.method)) {
-    detail::sum_by_convolution(p_filled, q_filled, run.method, options.keep_details, result,
-                               choice && !choice->segments.empty() ? &choice->segments : nullptr);
+    // The tight set needs the unfilled inputs (a hole that Q fits exactly holds a tight point);
+    // their sum is the same set.
+    const bool unfilled = options.tight_set && stats.holes_filled > 0;
+    detail::sum_by_convolution(unfilled ? p : p_filled, unfilled ? q : q_filled, run.method, options, result,
+                               choice && !choice->segments.empty() && !unfilled ? &choice->segments : nullptr);
     stats.ms_convex_sums += ms_choice;  // auto generated the segments
   } else {
     stats.decomposition_p_run = run.decomposition_p.method;
@@ -102,29 +105,15 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     detail::unite_sums(sums, run, result);
   }
 
-  if (options.tight_set) {
-    // The hole filter keeps the set but can lose tight placements (Q fitting a hole exactly), so
-    // the tight set is taken from the sums of the unfilled inputs. The convolutions take it from
-    // a decomposition too (not yet from their own arrangement).
+  if (options.tight_set && !is_convolution(run.method)) {
+    // T does not depend on the method: every method reads it off the reduced convolution's
+    // arrangement (docs/design/convolution.md). The hole filter keeps the set but can lose tight
+    // placements (Q fitting a hole exactly), so T comes from the unfilled inputs; their convex
+    // sums are the ones just made when no hole was filled.
     result.has_tight_set = true;
     t0 = std::chrono::steady_clock::now();
     const Stage tight("computing the tight set");
-    if (stats.holes_filled == 0 && !is_convolution(run.method)) {
-      result.tight = tight_set_of_convex(sums);
-    } else {
-      // T does not depend on the decomposition: where the chosen one takes no holes, use slab.
-      auto decompose_unfilled = [](const PolygonSet& set, DecompositionOptions o) {
-        Result<Decomposition> d = decompose(set, o);
-        if (d.ok() || d.error().code != ErrorCode::Unsupported) return d;
-        o.method = DecompositionMethod::Slab;
-        return decompose(set, o);
-      };
-      Result<Decomposition> fp = decompose_unfilled(p, run.decomposition_p);
-      if (!fp) return naming(fp.error(), "P");
-      Result<Decomposition> fq = decompose_unfilled(q, run.decomposition_q);
-      if (!fq) return naming(fq.error(), "Q");
-      result.tight = tight_set_of_convex(detail::all_convex_sums(fp.value().pieces, fq.value().pieces));
-    }
+    result.tight = detail::tight_set_by_convolution(p, q, stats.holes_filled == 0 ? &sums : nullptr);
     stats.ms_tight = detail::ms_since(t0);
   }
 

@@ -16,10 +16,25 @@ inline double ms_since(std::chrono::steady_clock::time_point t0) {
 
 /// P + Q by `method` (reduced or full convolution) into result: polygons, the segment count and
 /// generation time (input_segments, ms_convex_sums), the arrangement's sizes, the collision tests
-/// and ms_union (src/sum/convolution_sum.cpp). `segments`, when given, are the convolution's
-/// segments already generated (auto's choice generates them).
-void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod method, bool keep_details,
+/// and ms_union (src/sum/convolution_sum.cpp); with options.tight_set also the tight set, from the
+/// same arrangement (then P and Q must be the inputs before the hole filter). `segments`, when
+/// given, are the convolution's segments already generated (auto's choice generates them).
+void sum_by_convolution(const PolygonSet& p, const PolygonSet& q, SumMethod method, const SumOptions& options,
                         SumResult& result, std::vector<WeightedSegment>* segments = nullptr);
+
+/// The tight set of P + Q from the reduced convolution's arrangement (cancelled edges kept), for
+/// the methods that build no such map: P and Q before the hole filter; `sums`, when given, the
+/// convex sums of decompositions of exactly these P and Q (else slab pieces are summed).
+TightSet tight_set_by_convolution(const PolygonSet& p, const PolygonSet& q, const std::vector<ConvexPiece>* sums);
+
+/// The tight set read off a planar map whose edges contain every tight point (the arrangement of
+/// the convex sums, or of the reduced convolution with cancelled edges kept): edges with faces in
+/// the sum on both sides and vertices with faces in the sum all around, whose points lie in no
+/// open convex sum of `sums` (the sums of convex decompositions of the unfilled inputs: int P + Q
+/// is their union). `both_ways_only`: only edges that segments run along in both directions can
+/// be tight (true for the reduced convolution, docs/design/convolution.md).
+TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& sums,
+                          bool both_ways_only);
 
 /// What `auto` runs on a grid pair (src/sum/auto_method.cpp): one convex sum for two convex
 /// polygons; otherwise reduced convolution, or the small-side angle-bisector decomposition where

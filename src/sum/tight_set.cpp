@@ -17,6 +17,7 @@
 #include "msum/kernel_metrics.hpp"
 #include "msum/sum.hpp"
 #include "sum/exact_box.hpp"
+#include "sum/pipeline.hpp"
 
 namespace msum {
 
@@ -75,37 +76,45 @@ class PieceGrid {
 
 }  // namespace
 
+namespace detail {
+
+TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& sums,
+                          bool both_ways_only) {
+  const std::vector<RatPoint>& v = map.vertices();
+  const auto& he = map.halfedges();
+  const PieceGrid grid(sums);
+  std::vector<char> all_in(v.size(), 1), has_edge(v.size(), 0);
+  for (const auto& h : he) {
+    has_edge[h.origin] = 1;
+    if (!in_sum[h.face]) all_in[h.origin] = 0;
+  }
+  std::vector<char> tight_edge(map.edge_count(), 0), on_tight_edge(v.size(), 0);
+  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
+    if (!in_sum[he[2 * e].face] || !in_sum[he[2 * e + 1].face]) continue;
+    if (both_ways_only && (map.forward(e, 0) == 0 || map.backward(e, 0) == 0)) continue;
+    const std::uint32_t a = he[2 * e].origin, b = he[2 * e + 1].origin;
+    if (grid.inside_some_piece(midpoint(v[a], v[b]))) continue;
+    tight_edge[e] = 1;
+    on_tight_edge[a] = on_tight_edge[b] = 1;
+  }
+  std::vector<char> tight_vertex(v.size(), 0);
+  for (std::uint32_t i = 0; i < v.size(); ++i) {
+    tight_vertex[i] = has_edge[i] && all_in[i] && !on_tight_edge[i] && !grid.inside_some_piece(v[i]);
+  }
+  return map.points_and_segments(tight_edge, tight_vertex);
+}
+
+}  // namespace detail
+
 TightSet tight_set_of_convex(const std::vector<ConvexPiece>& pieces) {
   TightSet out;
   if (pieces.empty()) return out;
   std::vector<const RatRing*> rings;
   for (const ConvexPiece& p : pieces) rings.push_back(&p);
   const Arrangement arr(rings, /*keep_cancelled=*/true);
-  const std::vector<RatPoint>& v = arr.vertices();
-  const auto& he = arr.halfedges();
-  const PieceGrid grid(pieces);
-
-  // Vertices with covered faces all around; edges covered on both sides and inside no piece.
-  std::vector<char> all_covered(v.size(), 1), has_edge(v.size(), 0);
-  for (const auto& h : he) {
-    has_edge[h.origin] = 1;
-    if (h.coverage == 0) all_covered[h.origin] = 0;
-  }
-  std::vector<char> tight_edge(arr.edge_count(), 0), on_tight_edge(v.size(), 0);
-  for (std::size_t e = 0; e < he.size(); e += 2) {
-    if (he[e].coverage == 0 || he[e + 1].coverage == 0) continue;
-    const std::uint32_t a = he[e].origin, b = he[e + 1].origin;
-    const RatPoint mid = midpoint(v[a], v[b]);
-    if (grid.inside_some_piece(mid)) continue;
-    tight_edge[e / 2] = 1;
-    on_tight_edge[a] = on_tight_edge[b] = 1;
-  }
-  std::vector<char> tight_vertex(v.size(), 0);
-  for (std::uint32_t i = 0; i < v.size(); ++i) {
-    tight_vertex[i] = has_edge[i] && all_covered[i] && !on_tight_edge[i] && !grid.inside_some_piece(v[i]);
-  }
-  // Maximal segments and isolated points, sorted, so that every decomposition prints the same list.
-  out = arr.points_and_segments(tight_edge, tight_vertex);
+  std::vector<char> covered(arr.faces().size());
+  for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = arr.winding(f, 0) > 0;
+  out = detail::tight_set_of_map(arr, covered, pieces, /*both_ways_only=*/false);
   return out;
 }
 

@@ -57,6 +57,7 @@ void run(fuzz::Bytes& in) {
   // Every decomposition (the name table), every union, the rational path: the same bytes.
   for (DecompositionMethod method : all_decomposition_methods()) {
     SumOptions o;
+    o.method = SumMethod::Decomposition;
     o.decomposition_p.method = method;
     o.decomposition_q.method = all_decomposition_methods()[choice % all_decomposition_methods().size()];
     std::string what = std::string("decomposition ") + std::string(to_string(method)) + " + " +
@@ -66,12 +67,23 @@ void run(fuzz::Bytes& in) {
   }
   for (UnionMethod u : {UnionMethod::Arrangement, UnionMethod::Incremental, UnionMethod::DivideConquer}) {
     SumOptions o;
+    o.method = SumMethod::Decomposition;
     o.union_method = u;
     o.tight_set = (choice & 1) != 0;
     std::string what = std::string("union ") + std::string(to_string(u));
     SumResult r = sum_or_fail(p, q, o, what);
     MSUM_FUZZ_CHECK(r.polygons == reference.polygons, what + " gives another sum:\n" + text(r.polygons) + "vs\n" + ref);
     if (o.tight_set) MSUM_FUZZ_CHECK(r.tight == reference.tight, what + " gives another tight set");
+  }
+  // The convolutions: the same bytes and the same tight set, from their own arrangement.
+  for (SumMethod m : {SumMethod::ReducedConvolution, SumMethod::FullConvolution}) {
+    SumOptions o;
+    o.method = m;
+    o.tight_set = true;
+    std::string what = std::string("method ") + std::string(to_string(m));
+    SumResult r = sum_or_fail(p, q, o, what);
+    MSUM_FUZZ_CHECK(r.polygons == reference.polygons, what + " gives another sum:\n" + text(r.polygons) + "vs\n" + ref);
+    MSUM_FUZZ_CHECK(r.tight == reference.tight, what + " gives another tight set");
   }
   SumOptions rational = base;
   rational.force_rational = true;

@@ -17,6 +17,7 @@ void check_commutes(const std::vector<CasePair>& pairs) {
     // Mixed: P by slab (1,2), Q by angle bisector; swapped operands keep each its decomposition,
     // and with the arrangement union the order of the pieces changes too.
     SumOptions mixed;
+    mixed.method = SumMethod::Decomposition;
     mixed.decomposition_p = {DecompositionMethod::Slab, {1, 2}};
     mixed.union_method = UnionMethod::Arrangement;
     SumOptions swapped = mixed;

@@ -91,6 +91,7 @@ TEST(Budget, ShortTimeoutStopsABigSumInsideAStage) {
   limits.timeout = 20ms;
   Budget budget(limits);
   SumOptions options;
+  options.method = SumMethod::Decomposition;
   options.budget = &budget;
   options.union_method = UnionMethod::Arrangement;  // seconds of work on this pair
   const LimitExceeded e = expect_limit([&] { (void)minkowski_sum(in.ps, in.qs, options); });
@@ -129,6 +130,7 @@ TEST(Budget, MemoryIsProbedInsideTheUnionLoop) {
   limits.memory_probe = &gigabyte_while_merging;
   Budget budget(limits);
   SumOptions options;
+  options.method = SumMethod::Decomposition;
   options.budget = &budget;
   const LimitExceeded e = expect_limit([&] { (void)minkowski_sum(big().ps, big().qs, options); });
   EXPECT_EQ(e.kind(), LimitKind::Memory);

@@ -27,6 +27,7 @@ TEST(SumRegression, IslandTouchingHoleAtEdgeMidpoint) {
   std::vector<RatPolygonWithHoles> first;
   for (UnionMethod u : {UnionMethod::Arrangement, UnionMethod::DivideConquer, UnionMethod::Incremental}) {
     SumOptions o;
+    o.method = SumMethod::Decomposition;
     o.union_method = u;
     Result<SumResult> r = minkowski_sum(p, q, o);
     ASSERT_TRUE(r.ok()) << r.error().describe();
@@ -89,6 +90,7 @@ void expect_rational_sum(const InputMapping& m, std::size_t holes) {
   std::vector<RatPolygonWithHoles> first;
   for (UnionMethod u : {UnionMethod::Arrangement, UnionMethod::DivideConquer, UnionMethod::Incremental}) {
     SumOptions o;
+    o.method = SumMethod::Decomposition;
     o.union_method = u;
     o.tight_set = true;
     Result<SumResult> r = sum_inputs(m, o);

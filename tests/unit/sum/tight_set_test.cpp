@@ -16,12 +16,20 @@ using testdata::rect;
 
 PolygonSet set_of(std::vector<Ring> rings) { return PolygonSet({PolygonWithHoles::from_rings(std::move(rings)).take()}); }
 
-// Every decomposition and every union.
+// Every decomposition and every union, the convolutions (whose tight set comes from their own
+// arrangement) and auto.
 std::vector<SumOptions> all_methods() {
   std::vector<SumOptions> out;
+  for (SumMethod m : {SumMethod::ReducedConvolution, SumMethod::FullConvolution, SumMethod::Auto}) {
+    SumOptions o;
+    o.method = m;
+    o.tight_set = true;
+    out.push_back(o);
+  }
   for (DecompositionMethod d : all_decomposition_methods()) {
     for (UnionMethod u : {UnionMethod::Arrangement, UnionMethod::DivideConquer, UnionMethod::Incremental}) {
       SumOptions o;
+      o.method = SumMethod::Decomposition;
       o.decomposition_p.method = o.decomposition_q.method = d;
       o.union_method = u;
       o.tight_set = true;

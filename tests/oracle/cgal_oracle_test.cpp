@@ -312,6 +312,14 @@ std::vector<PairSpec> file_pairs() {
   for (const char* f : {"chain", "comb", "fork", "knife", "random", "random2"})
     out.push_back(file_pair(std::string("bench_") + f, std::string("bench/") + f + ".dat:1",
                             std::string("bench/") + f + ".dat:2"));
+  // One operand in the other's hole (tests/data/holes/README.md), both orders.
+  const std::vector<std::pair<std::string, std::string>> hole_pairs = {
+      {"frame40", "square10_in_hole"}, {"frame40", "square39_in_hole"}, {"frame40", "square40_fits_hole"},
+      {"frame40", "frame10_in_hole"},  {"big_frame", "big_square_unit_gap"}, {"l_hole", "l20"}};
+  for (const auto& [a, b] : hole_pairs) {
+    out.push_back(file_pair("holes_" + a + "_" + b, "../holes/" + a + ".dat", "../holes/" + b + ".dat"));
+    out.push_back(file_pair("holes_" + b + "_" + a, "../holes/" + b + ".dat", "../holes/" + a + ".dat"));
+  }
   return out;
 }
 

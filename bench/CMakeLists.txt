@@ -10,6 +10,7 @@ target_compile_definitions(msum_bench PRIVATE MSUM_TEST_DATA="${PROJECT_SOURCE_D
 
 add_executable(msum_decompose_bench ${CMAKE_CURRENT_SOURCE_DIR}/decompose_bench.cpp)
 target_link_libraries(msum_decompose_bench PRIVATE msum msum_testsupport benchmark::benchmark)
+target_compile_definitions(msum_decompose_bench PRIVATE MSUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Times the private sweep (src/arrangement/sweep_pairs.hpp) against a bounding-box scan.
 add_executable(msum_sweep_bench ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bench.cpp)

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "msum/decompose.hpp"
+#include "msum/io.hpp"
 #include "support/generators.hpp"
 
 namespace {
@@ -83,6 +84,25 @@ void register_all() {
                                  std::to_string(n);
         benchmark::RegisterBenchmark(name.c_str(), run_decompose, in, m)->Unit(benchmark::kMillisecond);
       }
+    }
+  }
+  // Large borders (scripts/experiments/data: the mainland rings of India, Norway and Chile, 858,
+  // 1063 and 510 vertices): BM_Decompose/<method>/border/<A3>.
+  for (const char* country : {"IND", "NOR", "CHL"}) {
+    const std::string file = std::string(MSUM_SOURCE_DIR) + "/scripts/experiments/data/" + country + "-mainland.geojson";
+    Result<ParsedInput> parsed = parse_polygon_file(file);
+    if (!parsed) continue;
+    Result<GridMapping> grid = choose_grid({&parsed.value()}, GridOptions{});
+    if (!grid) continue;
+    Result<PolygonSet> set = to_polygon_set(parsed.value(), grid.value());
+    if (!set) continue;
+    auto in = std::make_shared<const PolygonSet>(std::move(set).take());
+    for (DecompositionMethod m : {DecompositionMethod::NaiveTriangulation, DecompositionMethod::HertelMehlhorn,
+                                  DecompositionMethod::GreedyConvex, DecompositionMethod::MinConvex,
+                                  DecompositionMethod::Slab, DecompositionMethod::AngleBisector,
+                                  DecompositionMethod::SmallSideAngleBisector}) {
+      const std::string name = "BM_Decompose/" + std::string(to_string(m)) + "/border/" + country;
+      benchmark::RegisterBenchmark(name.c_str(), run_decompose, in, m)->Unit(benchmark::kMillisecond);
     }
   }
   for (const bool shallow : {false, true}) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -163,6 +164,11 @@ std::vector<Diagonal> min_max_degree_triangulation(const VertexRing& ring, const
 std::vector<Diagonal> min_degree_squares_triangulation(const VertexRing& ring, const DiagonalTable& diagonals);
 std::vector<Diagonal> greedy_convex(const VertexRing& ring, const DiagonalTable& diagonals);
 std::vector<Diagonal> hertel_mehlhorn(const VertexRing& ring, const DiagonalTable& diagonals);
+/// Hertel-Mehlhorn's pass over a given triangulation (its diagonals).
+std::vector<Diagonal> hertel_mehlhorn_of(const VertexRing& ring, const std::vector<Diagonal>& triangulation);
+/// A triangulation by ear clipping, without the table (ear_triangulation.cpp): O(n^2). Nothing
+/// when it finds no ear (then use naive_triangulation with the table).
+std::optional<std::vector<Diagonal>> ear_triangulation(const VertexRing& ring);
 std::vector<Diagonal> min_convex(const VertexRing& ring, const DiagonalTable& reflex_diagonals);
 std::vector<Diagonal> min_degree_squares_convex(const VertexRing& ring, const DiagonalTable& reflex_diagonals);
 std::vector<Diagonal> min_length_convex(const VertexRing& ring, const DiagonalTable& reflex_diagonals);

@@ -3,7 +3,8 @@
 //
 // Not one of the paper's methods: Hertel and Mehlhorn's 4-approximation of the minimum convex
 // decomposition, beside the paper's Section 3.2 (convex decompositions without Steiner points).
-// Steps: (1) naive_triangulation (Section 3.1); (2) around every position, its neighbours (next
+// Steps: (1) a triangulation (ear_triangulation.cpp; naive_triangulation with the diagonal
+// table if ear clipping finds no ear); (2) around every position, its neighbours (next
 // position, diagonal ends, previous position) in increasing ring offset, which is their angular
 // order inside the corner (ring_pieces.cpp); (3) one pass over the diagonals:
 // a diagonal (u, w) is inessential when removing it leaves the merged piece convex at both ends,
@@ -14,7 +15,7 @@
 // Every piece stays convex: merging changes angles only at the removed diagonal's ends.
 // Bound: each remaining diagonal is essential at a reflex end and a reflex corner has at most
 // two essential diagonals, so at most 2r diagonals and 2r + 1 pieces, within 4 times the optimum
-// (at least ceil(r / 2) + 1 pieces). Complexity O(n^2) for the triangulation after the table,
+// (at least ceil(r / 2) + 1 pieces). Complexity O(n^2) for the triangulation,
 // O(sum of squared degrees) <= O(n^2) for the pass (each test finds w among the neighbours of
 // u). Predicates: convex_turn on grid points (exact).
 // Holes: the ring is bridged (footnote 4); the bridges stay, so the bound on pieces counts the
@@ -82,7 +83,10 @@ class DiagonalRemover {
 }  // namespace
 
 std::vector<Diagonal> hertel_mehlhorn(const VertexRing& ring, const DiagonalTable& diagonals) {
-  const std::vector<Diagonal> triangulation = naive_triangulation(ring, diagonals);
+  return hertel_mehlhorn_of(ring, naive_triangulation(ring, diagonals));
+}
+
+std::vector<Diagonal> hertel_mehlhorn_of(const VertexRing& ring, const std::vector<Diagonal>& triangulation) {
   DiagonalRemover remover(ring, triangulation);
   std::vector<Diagonal> kept;
   for (const Diagonal& d : triangulation) {

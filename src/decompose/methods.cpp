@@ -107,7 +107,18 @@ MethodOutput run_method(const PolygonWithHoles& polygon, const DecompositionOpti
                            options.method == M::MinDegreeSquaresConvex || options.method == M::MinLengthConvex ||
                            options.method == M::Mixed;
   MethodOutput out;
+  auto emit = [&out](const VertexRing& ring, const std::vector<Diagonal>& diagonals) {
+    std::vector<RatRing> pieces = pieces_from_diagonals(ring, diagonals);
+    out.pieces.insert(out.pieces.end(), std::make_move_iterator(pieces.begin()), std::make_move_iterator(pieces.end()));
+    out.chords += diagonals.size() + ring.bridges;
+  };
+  const bool by_ears = options.method == M::NaiveTriangulation || options.method == M::HertelMehlhorn;
   for (const VertexRing& ring : make_vertex_rings(polygon)) {
+    // Any triangulation will do for these two: ears, without the O(n^3) table.
+    if (std::optional<std::vector<Diagonal>> ears = by_ears ? ear_triangulation(ring) : std::nullopt) {
+      emit(ring, options.method == M::HertelMehlhorn ? hertel_mehlhorn_of(ring, *ears) : *ears);
+      continue;
+    }
     const DiagonalTable table(ring, reflex_only);
     std::vector<Diagonal> diagonals;
     switch (options.method) {
@@ -122,9 +133,7 @@ MethodOutput run_method(const PolygonWithHoles& polygon, const DecompositionOpti
       case M::Mixed: diagonals = mixed_self(ring, table); break;  // alone: for a sum with itself
       default: throw InternalError("run_method: unhandled method");
     }
-    std::vector<RatRing> pieces = pieces_from_diagonals(ring, diagonals);
-    out.pieces.insert(out.pieces.end(), std::make_move_iterator(pieces.begin()), std::make_move_iterator(pieces.end()));
-    out.chords += diagonals.size() + ring.bridges;
+    emit(ring, diagonals);
   }
   return out;
 }

@@ -151,5 +151,28 @@ TEST(PropertyTightOracle, TightPointsTouchAndOtherInteriorPointsOverlap) {
   }
 }
 
+// The tight set read off the reduced convolution's map against the one read off the full
+// arrangement of all convex sums (tight_set_of_convex: other candidates, the same membership
+// test), on generated pairs and on the cases above under shears.
+TEST(PropertyTightOracle, ConvolutionMapAgreesWithTheArrangementOfTheConvexSums) {
+  auto check = [](const PolygonSet& p, const PolygonSet& q, const std::string& what) {
+    SCOPED_TRACE(what);
+    SumOptions o;
+    o.tight_set = true;
+    const SumResult r = minkowski_sum(p, q, o).take();
+    DecompositionOptions slab;
+    slab.method = DecompositionMethod::Slab;
+    const Decomposition dp = decompose(p, slab).take(), dq = decompose(q, slab).take();
+    std::vector<ConvexPiece> sums;
+    for (const ConvexPiece& a : dp.pieces)
+      for (const ConvexPiece& b : dq.pieces) sums.push_back(convex_sum(a, b));
+    EXPECT_EQ(r.tight, tight_set_of_convex(sums));
+  };
+  for (const Case& c : cases()) {
+    for (const Shear& s : kShears) check(set_of(c.p, s), set_of(c.q, s), c.name);
+  }
+  for (const CasePair& pair : family_pairs(14, 8, {1, 2})) check(pair.p.set, pair.q.set, pair.describe());
+}
+
 }  // namespace
 }  // namespace msum::prop

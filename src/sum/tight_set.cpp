@@ -40,6 +40,11 @@ class PieceGrid {
       for (std::size_t x = x0; x <= x1; ++x)
         for (std::size_t y = y0; y <= y1; ++y) cells_[x * n_ + y].push_back(i);
     }
+    // Most queried points lie in some piece: try the pieces with the largest boxes first.
+    auto box_area = [&](std::size_t i) { return (boxes_[i].xhi - boxes_[i].xlo) * (boxes_[i].yhi - boxes_[i].ylo); };
+    for (std::vector<std::size_t>& cell : cells_) {
+      std::sort(cell.begin(), cell.end(), [&](std::size_t a, std::size_t b) { return box_area(a) > box_area(b); });
+    }
   }
 
   /// True when z lies strictly inside some piece.

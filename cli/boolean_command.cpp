@@ -8,6 +8,7 @@
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "limits.hpp"
+#include "operations.hpp"
 #include "output.hpp"
 #include "stopwatch.hpp"
 
@@ -24,13 +25,13 @@ struct BooleanArgs {
   CLI::Option* summary_option = nullptr;
 };
 
-std::string render(Format format, const RatPolygonSet& polygons, const PointsAndSegments& degenerate,
-                   const Inputs& in) {
+std::string render(Format format, const BooleanResult& r, const Inputs& in) {
+  const RatPolygonSet& polygons = r.polygons;
   switch (format) {
     case Format::Dat: return write_dat(polygons);
     case Format::Wkt: return write_wkt(polygons);
     case Format::GeoJson: return write_geojson(polygons);
-    case Format::Json: return write_json(polygons, nullptr, &degenerate);
+    case Format::Json: return boolean_json(r);
     case Format::Svg: {
       SvgScene scene;
       scene.p = input_polygons(in.mapping, 0);
@@ -61,7 +62,7 @@ int run_boolean(const BooleanArgs& args) {
   const RatPolygonSet& polygons = r.polygons;
   const PointsAndSegments& degenerate = r.degenerate;
   const Stage writing("writing the output");
-  if (int rc = write_output(args.output, render(format.value(), polygons, degenerate, in)); rc != kExitOk) return rc;
+  if (int rc = write_output(args.output, render(format.value(), r, in)); rc != kExitOk) return rc;
 
   const bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();
   if (summary) {

@@ -9,6 +9,7 @@
 #include "inputs.hpp"
 #include "limits.hpp"
 #include "method_options.hpp"
+#include "operations.hpp"
 #include "output.hpp"
 
 namespace msum::cli {
@@ -27,13 +28,13 @@ std::vector<RatPolygonWithHoles> as_polygons(const std::vector<ConvexPiece>& pie
   return out;
 }
 
-std::string render(Format format, const Inputs& in, const std::vector<ConvexPiece>& pieces,
-                   const DecompositionMetrics& metrics) {
+std::string render(Format format, const Inputs& in, const DecomposeOutcome& d) {
+  const std::vector<ConvexPiece>& pieces = d.pieces;
   switch (format) {
     case Format::Dat: return write_pieces_dat(pieces);
     case Format::Wkt: return write_wkt(as_polygons(pieces));
     case Format::GeoJson: return write_geojson(as_polygons(pieces));
-    case Format::Json: return write_pieces_json(pieces, &metrics);
+    case Format::Json: return decompose_json(d);
     case Format::Svg: {
       SvgScene scene;
       scene.p = input_polygons(in.mapping, 0);
@@ -81,30 +82,11 @@ int run_decompose(const DecomposeArgs& args) {
   const Inputs& in = inputs.value();
   if (args.input.snap) report_snapping(in);
 
-  Result<Decomposition> decomposition = Decomposition{};
-  std::optional<Stage> stage;
-  stage.emplace("decomposing " + args.a);
-  if (args.with.empty()) {
-    decomposition = decompose(in.mapping.sets[0], options);
-  } else {
-    auto both = decompose_mixed(in.mapping.sets[0], in.mapping.sets[1]);
-    if (both) {
-      decomposition = std::move(both.value().p);
-    } else {
-      decomposition = both.error();
-    }
-  }
-  if (!decomposition) {
-    Error e = decomposition.error();
-    if (e.file.empty() || e.file == "P") e.file = in.parsed[0].file;  // the library does not know file names
-    if (e.file == "Q") e.file = in.parsed[1].file;
-    return report(e);
-  }
-  stage.reset();
+  auto outcome = compute_decompose(in, options);
+  if (!outcome) return report(outcome.error());
   const Stage writing("writing the output");
-  const Decomposition& d = decomposition.value();
-  auto pieces = input_units(in.mapping, 0)(d.pieces);
-  if (int rc = write_output(args.output, render(format.value(), in, pieces, d.metrics)); rc != kExitOk) return rc;
+  const DecomposeOutcome& d = outcome.value();
+  if (int rc = write_output(args.output, render(format.value(), in, d)); rc != kExitOk) return rc;
   print_metrics(args.output.empty() ? std::cerr : std::cout, options.method, d.metrics);
   return kExitOk;
 }

@@ -2,6 +2,7 @@
 // Loads command inputs: parse each file, one choose_grid call for all, validate into PolygonSets.
 #include "inputs.hpp"
 
+#include <cctype>
 #include <iostream>
 #include <optional>
 
@@ -32,6 +33,44 @@ void add_input_options(CLI::App& command, InputOptions& o) {
       ->capture_default_str();
 }
 
+namespace {
+
+// Maps the parsed inputs of `in` onto one grid (or the rational path) and validates them.
+Result<Inputs> map_parsed(Inputs in, const InputOptions& o, const LoadOptions& load, bool print_notes) {
+  std::vector<const ParsedInput*> all;
+  for (const ParsedInput& p : in.parsed) all.push_back(&p);
+  InputMappingOptions options;
+  if ((o.scale_option != nullptr && o.scale_option->count() > 0) || o.scale_set) options.grid.scale_exponent = o.scale;
+  options.grid.snap = o.snap;
+  options.common_offset = load.common_offset;
+  options.require_grid = load.require_grid;
+  std::optional<Stage> mapping_stage;
+  mapping_stage.emplace("mapping the inputs onto the grid and validating them");
+  auto mapping = map_inputs(all, options);
+  mapping_stage.reset();
+  if (!mapping) return mapping.error();
+  in.mapping = std::move(mapping).value();
+  if (in.mapping.path == SumPath::Rational) {
+    std::string note = "no integer grid holds the input exactly (" + in.mapping.reason +
+                       "); computing on the exact rational path (slower)";
+    if (print_notes) std::cerr << "msum: note: " << note << '\n';
+    else in.notes.push_back(std::move(note));
+  }
+  return in;
+}
+
+// The extension of a file name, dot included, lower case ("" when it has none).
+std::string extension_of(const std::string& name) {
+  const auto dot = name.rfind('.');
+  const auto slash = name.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
+  std::string ext = name.substr(dot);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
 Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& o, const LoadOptions& load) {
   Stopwatch clock;
   Inputs in;
@@ -44,25 +83,32 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
     for (const std::string& note : parsed.value().notes) std::cerr << "msum: note: " << note << '\n';
     in.parsed.push_back(std::move(parsed).value());
   }
-  std::vector<const ParsedInput*> all;
-  for (const ParsedInput& p : in.parsed) all.push_back(&p);
-  InputMappingOptions options;
-  if (o.scale_option != nullptr && o.scale_option->count() > 0) options.grid.scale_exponent = o.scale;
-  options.grid.snap = o.snap;
-  options.common_offset = load.common_offset;
-  options.require_grid = load.require_grid;
-  std::optional<Stage> mapping_stage;
-  mapping_stage.emplace("mapping the inputs onto the grid and validating them");
-  auto mapping = map_inputs(all, options);
-  mapping_stage.reset();
-  if (!mapping) return mapping.error();
-  in.mapping = std::move(mapping).value();
-  if (in.mapping.path == SumPath::Rational) {
-    std::cerr << "msum: note: no integer grid holds the input exactly (" << in.mapping.reason
-              << "); computing on the exact rational path (slower)\n";
+  auto mapped = map_parsed(std::move(in), o, load, true);
+  if (mapped) mapped.value().ms_read = clock.milliseconds();
+  return mapped;
+}
+
+Result<Inputs> load_texts(const std::vector<NamedText>& texts, const InputOptions& o, const LoadOptions& load) {
+  Stopwatch clock;
+  Inputs in;
+  for (const NamedText& t : texts) {
+    const Stage reading("reading " + t.name);
+    const std::string ext = extension_of(t.name);
+    if (ext != ".dat" && ext != ".wkt" && ext != ".geojson" && ext != ".json") {
+      Error e;
+      e.code = ErrorCode::Unsupported;
+      e.file = t.name;
+      e.message = "cannot tell the input format from the name (expected .dat, .wkt, .geojson or .json)";
+      return e;
+    }
+    auto parsed = parse_polygon_text(t.text, ext, t.name);
+    if (!parsed) return parsed.error();
+    for (const std::string& note : parsed.value().notes) in.notes.push_back(note);
+    in.parsed.push_back(std::move(parsed).value());
   }
-  in.ms_read = clock.milliseconds();
-  return in;
+  auto mapped = map_parsed(std::move(in), o, load, false);
+  if (mapped) mapped.value().ms_read = clock.milliseconds();
+  return mapped;
 }
 
 void report_snapping(const Inputs& in) {

@@ -14,6 +14,7 @@ namespace msum::cli {
 struct InputOptions {
   int scale = 0;
   CLI::Option* scale_option = nullptr;  ///< set by add_input_options; counts whether --scale was given
+  bool scale_set = false;               ///< --scale given by other means (msum serve's "scale" option)
   bool snap = false;
   int feature = 0;
   std::string path = "auto";  ///< --path: auto (grid where one fits) or rational (force the slow path)
@@ -26,6 +27,9 @@ struct Inputs {
   std::vector<ParsedInput> parsed;
   InputMapping mapping;  ///< one mapping for all inputs (their sum lives on one grid)
   double ms_read = 0;    ///< parsing, grid choice and validation
+  /// What the readers repaired and why the rational path was taken, one sentence each (load_texts
+  /// collects them; load_inputs prints them on stderr as notes instead).
+  std::vector<std::string> notes;
 };
 
 struct LoadOptions {
@@ -37,6 +41,18 @@ struct LoadOptions {
 /// the rational path, tells why on stderr as a note.
 Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& options,
                            const LoadOptions& load = {});
+
+/// One input given as text (msum serve): its file name (whose extension names the format, as for
+/// a file; no ":K" selector) and its contents.
+struct NamedText {
+  std::string name;
+  std::string text;
+};
+
+/// load_inputs for texts already in memory: nothing is read from the file system, and notes are
+/// collected in Inputs::notes instead of printed.
+Result<Inputs> load_texts(const std::vector<NamedText>& texts, const InputOptions& options,
+                          const LoadOptions& load = {});
 
 /// True when --path rational asks for the exact rational path.
 inline bool force_rational(const InputOptions& options) { return options.path == "rational"; }

@@ -51,6 +51,19 @@ std::string decomposition_names() {
   return names + ", " + std::string(msum::to_string(DecompositionMethod::None));
 }
 
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+std::string sum_method_names() { return joined(names_of<SumMethod>()); }
+std::string union_method_names() { return joined(names_of<UnionMethod>()); }
+
 void add_method_options(CLI::App& command, MethodOptions& o) {
   command.add_option("--method", o.method,
                      "How to compute the sum (auto: chosen per pair; --decomposition* or --union with auto "

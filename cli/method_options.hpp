@@ -28,5 +28,8 @@ Result<Point> parse_direction(const std::string& text);
 
 /// Help text listing every decomposition the library offers.
 std::string decomposition_names();
+/// The names --method and --union accept, comma-separated (for messages).
+std::string sum_method_names();
+std::string union_method_names();
 
 }  // namespace msum::cli

@@ -9,6 +9,7 @@
 #include "inputs.hpp"
 #include "limits.hpp"
 #include "method_options.hpp"
+#include "operations.hpp"
 #include "output.hpp"
 #include "stopwatch.hpp"
 #include "summary.hpp"
@@ -50,7 +51,7 @@ std::string render(Format format, const std::vector<RatPolygonWithHoles>& sum, c
     case Format::Dat: return write_dat(sum);
     case Format::Wkt: return write_wkt(sum, t);
     case Format::GeoJson: return write_geojson(sum, t);
-    case Format::Json: return write_json(sum, &r.stats, t);
+    case Format::Json: return sum_json(r);
     case Format::Svg: return write_svg(make_scene(in, r, sum));
   }
   return {};
@@ -71,9 +72,9 @@ int run_sum(const SumArgs& args) {
   sum_options.tight_set = args.tight;
   sum_options.force_rational = force_rational(args.input);
   Stopwatch sum_clock;
-  auto result = sum_inputs(in.mapping, sum_options);
+  auto result = compute_sum(in, sum_options);
   double ms_sum = sum_clock.milliseconds();
-  if (!result) return report(name_operand(result.error(), in));
+  if (!result) return report(result.error());
   const SumResult& r = result.value();
 
   if (r.has_tight_set && format.value() == Format::Dat) {

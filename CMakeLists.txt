@@ -71,6 +71,39 @@ if(MSUM_BUILD_CLI)
   add_executable(msum_cli ${cli_srcs})
   set_target_properties(msum_cli PROPERTIES OUTPUT_NAME msum)
   target_link_libraries(msum_cli PRIVATE msum CLI11::CLI11)
+
+  # msum serve: Debian's cpp-httplib, nlohmann-json for requests, and the page (web/) with a few
+  # bundled examples compiled into the binary as byte arrays (cli/embed_assets.cmake).
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  file(GLOB web_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*.html ${CMAKE_CURRENT_SOURCE_DIR}/web/*.js
+       ${CMAKE_CURRENT_SOURCE_DIR}/web/*.css)
+  set(web_examples examples/fig5.dat examples/fig5_q.dat examples/knife.dat examples/star.dat
+      tests/data/cgal/test/l_shape.dat tests/data/cgal/test/pwh1.dat tests/data/cgal/test/pwh3.dat
+      tests/data/cgal/test/small_robot.dat tests/data/cgal/test/small_convex_robot.dat
+      tests/data/cgal/test/comb_part1.dat tests/data/cgal/test/comb_part2.dat
+      tests/data/cgal/test/fork_part1.dat tests/data/cgal/test/fork_part2.dat
+      tests/data/cgal/test/star_50_1.dat tests/data/cgal/test/star_50_2.dat)
+  set(web_entries "")
+  set(web_depends ${web_files})
+  foreach(f ${web_files})
+    get_filename_component(n ${f} NAME)
+    list(APPEND web_entries "${n}=${f}")
+  endforeach()
+  foreach(f ${web_examples})
+    get_filename_component(n ${f} NAME)
+    list(APPEND web_entries "examples/${n}=${CMAKE_CURRENT_SOURCE_DIR}/${f}")
+    list(APPEND web_depends ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  endforeach()
+  string(REPLACE ";" "|" web_entries "${web_entries}")
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+                     COMMAND ${CMAKE_COMMAND} "-DFILES=${web_entries}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+                             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/embed_assets.cmake
+                     DEPENDS ${web_depends} ${CMAKE_CURRENT_SOURCE_DIR}/cli/embed_assets.cmake
+                     COMMENT "Embedding the msum serve page and examples" VERBATIM)
+  target_sources(msum_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+  target_include_directories(msum_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  target_link_libraries(msum_cli PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 endif()
 
 if(MSUM_BUILD_TESTS)

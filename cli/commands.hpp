@@ -16,5 +16,6 @@ Command add_sum_command(CLI::App& app);
 Command add_decompose_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_boolean_command(CLI::App& app);
+Command add_serve_command(CLI::App& app);
 
 }  // namespace msum::cli

@@ -2,14 +2,17 @@
 # SPDX-License-Identifier: Apache-2.0
 # Installs the Debian packages msum's build and tests need, skipping those already present.
 set -euo pipefail
-packages=(cmake g++ make libgmp-dev libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev ccache)
+packages=(cmake g++ make libgmp-dev libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev ccache
+  pkg-config libcpp-httplib-dev curl)
 # --with-cgal: the CGAL oracle's headers; --with-fuzz: clang and its sanitizer and libFuzzer
-# runtimes (scripts/test.sh's ASan+UBSan build and scripts/fuzz.sh).
+# runtimes (scripts/test.sh's ASan+UBSan build and scripts/fuzz.sh); --with-browser: headless
+# Chromium and Selenium for the optional page test of msum serve (tests/cli/serve_page.sh).
 for option in "$@"; do
   case "$option" in
     --with-cgal) packages+=(libcgal-dev) ;;
     --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;
-    *) echo "deps.sh: unknown option $option (expected --with-cgal, --with-fuzz)" >&2; exit 2 ;;
+    --with-browser) packages+=(chromium chromium-driver python3-selenium) ;;
+    *) echo "deps.sh: unknown option $option (expected --with-cgal, --with-fuzz, --with-browser)" >&2; exit 2 ;;
   esac
 done
 missing=()

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "method_options.hpp"
 #include "serve_api.hpp"
 #include "web_assets.hpp"
 
@@ -51,6 +52,25 @@ std::string examples_json() {
   return out + "]}\n";
 }
 
+// "a, b, c" as ["a", "b", "c"] (the names are plain words: no quotes to escape).
+std::string json_names(const std::string& comma_separated) {
+  std::string out = "[";
+  std::size_t start = 0;
+  while (start < comma_separated.size()) {
+    std::size_t end = comma_separated.find(", ", start);
+    if (end == std::string::npos) end = comma_separated.size();
+    out += (start == 0 ? "\"" : ", \"") + comma_separated.substr(start, end - start) + "\"";
+    start = end + 2;
+  }
+  return out + "]";
+}
+
+// GET /api/options: the names the page may choose among (the library's tables, as the CLI's help).
+std::string options_json() {
+  return "{\"methods\": " + json_names(sum_method_names()) + ", \"decompositions\": " +
+         json_names(decomposition_names()) + ", \"unions\": " + json_names(union_method_names()) + "}\n";
+}
+
 void add_routes(httplib::Server& server, const ApiLimits& limits) {
   server.Get("/", [](const httplib::Request&, httplib::Response& res) {
     const WebAsset* page = find_asset("index.html");
@@ -70,6 +90,9 @@ void add_routes(httplib::Server& server, const ApiLimits& limits) {
   });
   server.Get("/api/examples", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(examples_json(), "application/json");
+  });
+  server.Get("/api/options", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(options_json(), "application/json");
   });
   server.Post("/api/sum", [limits](const httplib::Request& req, httplib::Response& res) {
     reply(res, api_sum(req.body, limits));
@@ -151,7 +174,7 @@ Command add_serve_command(CLI::App& app) {
   auto args = std::make_shared<ServeArgs>();
   CLI::App* cmd = app.add_subcommand("serve", "Serve the interactive page and the JSON API over HTTP");
   cmd->footer(
-      "Routes: GET / (the page), GET /assets/NAME, GET /api/examples, POST /api/sum, /api/decompose,\n"
+      "Routes: GET / (the page), GET /assets/NAME, GET /api/examples, /api/options, POST /api/sum, /api/decompose,\n"
       "/api/boolean (JSON in, the CLI's --format json out; see docs/cli.md). Ctrl-C or SIGTERM stops.\n"
       "Example: msum serve --port 8080, then open http://127.0.0.1:8080/");
   cmd->add_option("--port", args->port, "TCP port (0: any free port, printed)")->capture_default_str()->check(CLI::Range(0, 65535));

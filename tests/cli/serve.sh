@@ -1,0 +1,222 @@
+# SPDX-License-Identifier: Apache-2.0
+# msum serve on loopback: every route and error status (the API answers the CLI's --format json),
+# then a bounded load of mixed good and bad requests after which the server still answers right.
+source "$(dirname "$0")/common.bash"
+command -v curl >/dev/null || { echo "FAIL: curl is needed (scripts/deps.sh installs it)" >&2; exit 1; }
+CGAL=$DATA/cgal/test
+SERVERS=()
+trap 'for s in "${SERVERS[@]}"; do kill "$s" 2>/dev/null; wait "$s" 2>/dev/null; done; rm -rf "$TMP"' EXIT
+
+# start NAME ARGS...: starts msum serve --port 0 on 127.0.0.1; sets URL_<NAME> from the line it prints.
+start() {
+  local name=$1
+  shift
+  "$MSUM" serve --port 0 --quiet "$@" >"$TMP/$name.out" 2>"$TMP/$name.err" &
+  SERVERS+=($!)
+  local url=""
+  for _ in $(seq 100); do
+    url=$(grep -o 'http://127\.0\.0\.1:[0-9]*/' "$TMP/$name.out" 2>/dev/null)
+    [ -n "$url" ] && break
+    sleep 0.05
+  done
+  [ -n "$url" ] || { echo "FAIL: msum serve $* did not print its URL: $(cat "$TMP/$name.err")" >&2; exit 1; }
+  printf -v "URL_$name" '%s' "$url"
+}
+
+# json_string FILE: the file's text as a JSON string.
+json_string() {
+  awk 'BEGIN { printf "\"" } { gsub(/\\/, "\\\\"); gsub(/"/, "\\\""); gsub(/\t/, "\\t"); gsub(/\r/, "\\r"); printf "%s\\n", $0 } END { printf "\"" }' "$1"
+}
+
+# request OUT FILE... -- OPTIONS_JSON: writes a request body with the files as inputs.
+request() {
+  local out=$1 sep="" options="{}"
+  shift
+  printf '{"inputs": [' >"$out"
+  while [ $# -gt 0 ]; do
+    if [ "$1" = "--" ]; then options=$2; break; fi
+    printf '%s{"name": "%s", "text": %s}' "$sep" "$(basename "$1")" "$(json_string "$1")" >>"$out"
+    sep=", "
+    shift
+  done
+  printf '], "options": %s}' "$options" >>"$out"
+}
+
+# post URL BODY_FILE: POSTs; sets status, leaves the answer in $TMP/answer.
+post() {
+  status=$(curl -s -o "$TMP/answer" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
+    --data-binary "@$2" "$1")
+}
+
+expect_status() {
+  [ "$status" = "$1" ] || fail "$2: HTTP $status, expected $1: $(head -c 400 "$TMP/answer")"
+}
+
+# same_json_but_times CLI_FILE WHAT: the answer equals the CLI's output but for lines of timings.
+same_json_but_times() {
+  if ! diff <(grep -Ev '"(ms_[a-z_]+|milliseconds)":' "$1") <(grep -Ev '"(ms_[a-z_]+|milliseconds)":' "$TMP/answer") \
+    >"$TMP/diff"; then
+    fail "$2: the API's JSON differs from the CLI's: $(head -20 "$TMP/diff")"
+  fi
+}
+
+start main --max-body 200000
+start slow --request-timeout 0.001
+U=$URL_main
+
+# ---- GET routes ----
+status=$(curl -s -o "$TMP/answer" -w '%{http_code}' "$U")
+expect_status 200 "GET /"
+grep -q '<script src="/assets/app.js">' "$TMP/answer" || fail "GET / is the page"
+for asset in app.js style.css examples/knife.dat; do
+  status=$(curl -s -o "$TMP/answer" -w '%{http_code}' "${U}assets/$asset")
+  expect_status 200 "GET /assets/$asset"
+done
+cmp -s "$TMP/answer" "$DATA/../../examples/knife.dat" || fail "GET /assets/examples/knife.dat is the file"
+status=$(curl -s -o "$TMP/answer" -w '%{http_code}' "${U}api/examples")
+expect_status 200 "GET /api/examples"
+grep -q '"fig5.dat"' "$TMP/answer" || fail "/api/examples lists fig5.dat: $(cat "$TMP/answer")"
+status=$(curl -s -o "$TMP/answer" -w '%{http_code}' "${U}api/options")
+expect_status 200 "GET /api/options"
+grep -q '"reduced-convolution"' "$TMP/answer" || fail "/api/options lists the methods: $(cat "$TMP/answer")"
+for path in nowhere assets/none.js api/plan; do
+  status=$(curl -s -o "$TMP/answer" -w '%{http_code}' "${U}$path")
+  expect_status 404 "GET /$path"
+  grep -q '"error"' "$TMP/answer" || fail "404 has a JSON error: $(cat "$TMP/answer")"
+done
+
+# ---- 200: the CLI's bytes (timings aside) ----
+P=$DATA/../../examples/fig5.dat
+Q=$DATA/../../examples/fig5_q.dat
+request "$TMP/fig5.json" "$P" "$Q" -- '{"tight": true}'
+post "${U}api/sum" "$TMP/fig5.json"
+expect_status 200 "sum fig5 --tight"
+"$MSUM" sum "$P" "$Q" --tight --format json >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "sum fig5 --tight"
+
+request "$TMP/req.json" "$CGAL/comb_part1.dat" "$CGAL/comb_part2.dat" -- \
+  '{"method": "decomposition", "decomposition-p": "slab", "decomposition-q": "hertel-mehlhorn", "union": "arrangement"}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 200 "sum comb with options"
+"$MSUM" sum "$CGAL/comb_part1.dat" "$CGAL/comb_part2.dat" --method decomposition --decomposition-p slab \
+  --decomposition-q hertel-mehlhorn --union arrangement --format json >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "sum comb with options"
+
+# "details": true adds one last top-level key; the rest is the CLI's text.
+request "$TMP/req.json" "$CGAL/comb_part1.dat" "$CGAL/comb_part2.dat" -- \
+  '{"method": "decomposition", "union": "arrangement", "details": true}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 200 "sum with details"
+grep -q '^  "details": {.*"arrangement_edges":\[\[\["' "$TMP/answer" || fail "details has arrangement edges"
+grep -q '"pieces_p":\[\[\["' "$TMP/answer" || fail "details has P's pieces"
+sed -i -e '/^  "details": /d' -e 's/^  },$/  }/' "$TMP/answer"
+"$MSUM" sum "$CGAL/comb_part1.dat" "$CGAL/comb_part2.dat" --method decomposition --union arrangement \
+  --format json >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "sum with details, details removed"
+
+request "$TMP/req.json" "$CGAL/knife_part1.dat" -- '{"method": "min-convex"}'
+post "${U}api/decompose" "$TMP/req.json"
+expect_status 200 "decompose knife"
+"$MSUM" decompose "$CGAL/knife_part1.dat" --method min-convex --format json >"$TMP/cli.json" 2>/dev/null
+same_json_but_times "$TMP/cli.json" "decompose knife"
+
+square a.dat 0 0 4
+square b.dat 2 2 4
+for op in union intersection difference xor; do
+  request "$TMP/req.json" "$TMP/a.dat" "$TMP/b.dat" -- "{\"op\": \"$op\"}"
+  post "${U}api/boolean" "$TMP/req.json"
+  expect_status 200 "boolean $op"
+  "$MSUM" boolean "$TMP/a.dat" "$TMP/b.dat" --op "$op" --format json >"$TMP/cli.json"
+  cmp -s "$TMP/cli.json" "$TMP/answer" || fail "boolean $op: not the CLI's bytes: $(diff "$TMP/cli.json" "$TMP/answer" | head)"
+done
+
+# ---- 400: not a request the API reads ----
+printf '{"inputs": [' >"$TMP/bad.json"
+post "${U}api/sum" "$TMP/bad.json"
+expect_status 400 "truncated JSON"
+grep -q '"error":"the request body is not valid JSON"' "$TMP/answer" || fail "400 says why: $(cat "$TMP/answer")"
+printf '{"options": {}}' >"$TMP/bad.json"
+post "${U}api/sum" "$TMP/bad.json"
+expect_status 400 "no inputs"
+request "$TMP/bad.json" "$TMP/a.dat" "$TMP/b.dat" -- '{"frobnicate": 1}'
+post "${U}api/sum" "$TMP/bad.json"
+expect_status 400 "unknown option"
+grep -q 'unknown option \\"frobnicate\\"' "$TMP/answer" || fail "400 names the option: $(cat "$TMP/answer")"
+request "$TMP/bad.json" "$TMP/a.dat" -- '{}'
+post "${U}api/sum" "$TMP/bad.json"
+expect_status 400 "one input to sum"
+
+# ---- 413: a body above --max-body ----
+head -c 300000 /dev/zero | tr '\0' ' ' >"$TMP/big.json"
+post "${U}api/sum" "$TMP/big.json"
+expect_status 413 "body above --max-body"
+
+# ---- 422: the CLI's message and exit status ----
+for bad in self-intersection-bowtie.dat non-numeric.dat hole-outside.dat number-too-long.dat; do
+  request "$TMP/req.json" "$DATA/bad/$bad" "$TMP/b.dat" -- '{}'
+  post "${U}api/sum" "$TMP/req.json"
+  expect_status 422 "sum with $bad"
+  run sum "$DATA/bad/$bad" "$TMP/b.dat" --format json
+  message=$(sed -e 's/^msum: //' -e "s|$DATA/bad/||" "$TMP/err")
+  grep -qF "\"error\":$(printf '%s' "$message" | awk '{ gsub(/\\/, "\\\\"); gsub(/"/, "\\\""); printf "\"%s\"", $0 }')" \
+    "$TMP/answer" || fail "$bad: the CLI's message ($message): $(cat "$TMP/answer")"
+  grep -q "\"exit_code\":$rc" "$TMP/answer" || fail "$bad: the CLI's exit status $rc: $(cat "$TMP/answer")"
+  grep -q "\"file\":\"$bad\"" "$TMP/answer" || fail "$bad: names the file: $(cat "$TMP/answer")"
+done
+request "$TMP/req.json" "$TMP/a.dat" "$TMP/b.dat" -- '{"method": "magic"}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 422 "unknown method"
+grep -q '"exit_code":2' "$TMP/answer" || fail "unknown method is the CLI's usage status 2: $(cat "$TMP/answer")"
+request "$TMP/req.json" "$TMP/a.dat" "$TMP/b.dat" -- '{"op": "nand"}'
+post "${U}api/boolean" "$TMP/req.json"
+expect_status 422 "unknown op"
+cp "$TMP/a.dat" "$TMP/a.txt"
+request "$TMP/req.json" "$TMP/a.txt" "$TMP/b.dat" -- '{}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 422 "input name without a known extension"
+
+# ---- 503: the request time limit ----
+request "$TMP/slow.json" "$CGAL/star_100_1.dat" "$CGAL/star_100_2.dat" -- '{"method": "decomposition"}'
+post "${URL_slow}api/sum" "$TMP/slow.json"
+expect_status 503 "sum past --request-timeout 0.001"
+grep -q '"error":"time limit of 0.001 s reached' "$TMP/answer" || fail "503 tells the limit: $(cat "$TMP/answer")"
+grep -q '"exit_code":5' "$TMP/answer" || fail "503 has the CLI's status 5: $(cat "$TMP/answer")"
+
+# ---- Load: 300 mixed requests, 4 at a time, each checked; then the server still answers right ----
+request "$TMP/good.json" "$CGAL/small_robot.dat" "$CGAL/l_shape.dat" -- '{}'
+request "$TMP/invalid.json" "$DATA/bad/self-intersection-bowtie.dat" "$TMP/b.dat" -- '{}'
+request "$TMP/bool.json" "$TMP/a.dat" "$TMP/b.dat" -- '{"op": "xor"}'
+cp "$TMP/bad.json" "$TMP/short.json"
+printf '{"inputs": [' >"$TMP/broken.json"
+for i in $(seq 300); do
+  case $((i % 6)) in
+    0) echo "200 POST api/sum good.json" ;;
+    1) echo "422 POST api/sum invalid.json" ;;
+    2) echo "400 POST api/sum broken.json" ;;
+    3) echo "404 GET nowhere -" ;;
+    4) echo "200 POST api/boolean bool.json" ;;
+    5) echo "413 POST api/sum big.json" ;;
+  esac
+done >"$TMP/load.txt"
+load_start=$(date +%s.%N)
+# shellcheck disable=SC2016
+xargs -P 4 -L 1 bash -c '
+  if [ "$1" = GET ]; then got=$(curl -s -o /dev/null -w "%{http_code}" "$3$2")
+  else got=$(curl -s -o /dev/null -w "%{http_code}" -X POST --data-binary "@$4/$5" "$3$2"); fi
+  [ "$got" = "$0" ] || echo "expected $0 for $1 $2 $5, got $got"
+' <<<"$(awk -v u="$U" -v t="$TMP" '{ print $1, $2, $3, u, t, $4 }' "$TMP/load.txt")" >"$TMP/load.err"
+load_end=$(date +%s.%N)
+[ ! -s "$TMP/load.err" ] || fail "load: $(sort "$TMP/load.err" | uniq -c | head)"
+echo "load: 300 requests in $(echo "$load_end - $load_start" | bc 2>/dev/null || echo "?") s"
+post "${U}api/sum" "$TMP/fig5.json"
+expect_status 200 "sum after the load"
+"$MSUM" sum "$P" "$Q" --tight --format json >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "sum after the load"
+kill -0 "${SERVERS[0]}" 2>/dev/null || fail "the server is still running after the load"
+
+# ---- SIGTERM stops it cleanly (exit 0) ----
+kill -TERM "${SERVERS[0]}"
+wait "${SERVERS[0]}"
+rc=$?
+[ "$rc" -eq 0 ] || fail "msum serve exits 0 on SIGTERM, not $rc: $(cat "$TMP/main.err")"
+finish

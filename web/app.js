@@ -349,7 +349,7 @@ function showStats(result, requestMs) {
   const s = result.stats;
   const ms = (v) => (Math.round(v * 1000) / 1000).toString();
   $('stat-area').textContent = result.area;
-  $('stat-area-approx').textContent = toNumber(result.area).toPrecision(10);
+  $('stat-area-approx').textContent = String(Number(toNumber(result.area).toPrecision(12)));
   $('stat-vertices').textContent = s.output_vertices;
   $('stat-polygons').textContent = `${result.polygons.length} / ${s.holes}`;
   const decompositions = s.decomposition_p_run ? ` (${s.decomposition_p_run} / ${s.decomposition_q_run})` : '';

@@ -2,7 +2,6 @@
 // Loads command inputs: parse each file, one choose_grid call for all, validate into PolygonSets.
 #include "inputs.hpp"
 
-#include <cctype>
 #include <iostream>
 #include <optional>
 
@@ -59,16 +58,6 @@ Result<Inputs> map_parsed(Inputs in, const InputOptions& o, const LoadOptions& l
   return in;
 }
 
-// The extension of a file name, dot included, lower case ("" when it has none).
-std::string extension_of(const std::string& name) {
-  const auto dot = name.rfind('.');
-  const auto slash = name.rfind('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
-  std::string ext = name.substr(dot);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 }  // namespace
 
 Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& o, const LoadOptions& load) {
@@ -93,15 +82,7 @@ Result<Inputs> load_texts(const std::vector<NamedText>& texts, const InputOption
   Inputs in;
   for (const NamedText& t : texts) {
     const Stage reading("reading " + t.name);
-    const std::string ext = extension_of(t.name);
-    if (ext != ".dat" && ext != ".wkt" && ext != ".geojson" && ext != ".json") {
-      Error e;
-      e.code = ErrorCode::Unsupported;
-      e.file = t.name;
-      e.message = "cannot tell the input format from the name (expected .dat, .wkt, .geojson or .json)";
-      return e;
-    }
-    auto parsed = parse_polygon_text(t.text, ext, t.name);
+    auto parsed = parse_polygon_text(t.text, t.name, t.name);  // the format from the name's extension
     if (!parsed) return parsed.error();
     for (const std::string& note : parsed.value().notes) in.notes.push_back(note);
     in.parsed.push_back(std::move(parsed).value());

@@ -108,6 +108,7 @@ void add_routes(httplib::Server& server, const ApiLimits& limits) {
     if (!res.body.empty()) return;
     std::string message = "HTTP status " + std::to_string(res.status);
     if (res.status == 404) message = "no route " + req.method + " " + req.path;
+    if (res.status == 400) message = "not an HTTP request msum serve reads (" + req.method + " " + req.path + ")";
     if (res.status == 413) message = "the request body is larger than --max-body";
     reply(res, api_error(res.status, message));
   });

@@ -123,6 +123,13 @@ function draw(result) {
   drawPolygons(groups['p'], details.p || [], 'p');
   drawPolygons(groups['q'], details.q || [], 'q');
   if (result.tight) drawTight(groups['tight'], result.tight);
+  const counts = {
+    'sum': result.polygons.length, 'arrangement': (details.arrangement_edges || []).length,
+    'pieces-p': (details.pieces_p || []).length, 'pieces-q': (details.pieces_q || []).length,
+    'p': (details.p || []).length, 'q': (details.q || []).length,
+    'tight': result.tight ? result.tight.points.length + result.tight.segments.length : 0,
+  };
+  for (const span of document.querySelectorAll('#layers .count')) span.textContent = `(${counts[span.dataset.count]})`;
   applyLayers();
   fit();
 }
@@ -341,7 +348,7 @@ function clearResult() {
   $('world').replaceChildren();
   state.vertices = [];
   state.bounds = null;
-  for (const td of document.querySelectorAll('#stats td')) td.textContent = '';
+  for (const td of document.querySelectorAll('#stats td, #layers .count')) td.textContent = '';
   $('export-svg').disabled = $('export-json').disabled = true;
 }
 

@@ -174,6 +174,7 @@ cp "$TMP/a.dat" "$TMP/a.txt"
 request "$TMP/req.json" "$TMP/a.txt" "$TMP/b.dat" -- '{}'
 post "${U}api/sum" "$TMP/req.json"
 expect_status 422 "input name without a known extension"
+grep -q "\"error\":\"a.txt: unknown input format 'a.txt'" "$TMP/answer" || fail "a.txt: the reader's message: $(cat "$TMP/answer")"
 
 # ---- 503: the request time limit ----
 request "$TMP/slow.json" "$CGAL/star_100_1.dat" "$CGAL/star_100_2.dat" -- '{"method": "decomposition"}'

@@ -305,7 +305,7 @@ async function run() {
   if (state.request) state.request.abort();
   const controller = new AbortController();
   state.request = controller;
-  for (const id of ['error-p', 'error-q', 'error-run']) $(id).textContent = '';
+  for (const id of ['error-p', 'error-q', 'error-run', 'notes']) $(id).textContent = '';
   $('busy').hidden = false;
   $('run').disabled = true;
   const started = performance.now();
@@ -329,6 +329,7 @@ async function run() {
       return;
     }
     state.resultText = text;
+    $('notes').textContent = ((body.details && body.details.notes) || []).map((n) => 'note: ' + n).join('\n');
     showStats(body, performance.now() - started);
     draw(body);
     $('export-svg').disabled = $('export-json').disabled = false;

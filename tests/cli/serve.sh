@@ -5,7 +5,17 @@ source "$(dirname "$0")/common.bash"
 command -v curl >/dev/null || { echo "FAIL: curl is needed (scripts/deps.sh installs it)" >&2; exit 1; }
 CGAL=$DATA/cgal/test
 SERVERS=()
-trap 'for s in "${SERVERS[@]}"; do kill "$s" 2>/dev/null; wait "$s" 2>/dev/null; done; rm -rf "$TMP"' EXIT
+URL_main="" URL_slow=""
+# Every server started is stopped at the end, whatever happened.
+cleanup() {
+  local server
+  for server in "${SERVERS[@]}"; do
+    kill "$server" 2>/dev/null
+    wait "$server" 2>/dev/null
+  done
+  rm -rf "$TMP"
+}
+trap cleanup EXIT
 
 # start NAME ARGS...: starts msum serve --port 0 on 127.0.0.1; sets URL_<NAME> from the line it prints.
 start() {

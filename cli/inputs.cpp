@@ -32,6 +32,34 @@ void add_input_options(CLI::App& command, InputOptions& o) {
       ->capture_default_str();
 }
 
+namespace {
+
+// Maps the parsed inputs of `in` onto one grid (or the rational path) and validates them.
+Result<Inputs> map_parsed(Inputs in, const InputOptions& o, const LoadOptions& load, bool print_notes) {
+  std::vector<const ParsedInput*> all;
+  for (const ParsedInput& p : in.parsed) all.push_back(&p);
+  InputMappingOptions options;
+  if ((o.scale_option != nullptr && o.scale_option->count() > 0) || o.scale_set) options.grid.scale_exponent = o.scale;
+  options.grid.snap = o.snap;
+  options.common_offset = load.common_offset;
+  options.require_grid = load.require_grid;
+  std::optional<Stage> mapping_stage;
+  mapping_stage.emplace("mapping the inputs onto the grid and validating them");
+  auto mapping = map_inputs(all, options);
+  mapping_stage.reset();
+  if (!mapping) return mapping.error();
+  in.mapping = std::move(mapping).value();
+  if (in.mapping.path == SumPath::Rational) {
+    std::string note = "no integer grid holds the input exactly (" + in.mapping.reason +
+                       "); computing on the exact rational path (slower)";
+    if (print_notes) std::cerr << "msum: note: " << note << '\n';
+    else in.notes.push_back(std::move(note));
+  }
+  return in;
+}
+
+}  // namespace
+
 Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& o, const LoadOptions& load) {
   Stopwatch clock;
   Inputs in;
@@ -44,25 +72,24 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
     for (const std::string& note : parsed.value().notes) std::cerr << "msum: note: " << note << '\n';
     in.parsed.push_back(std::move(parsed).value());
   }
-  std::vector<const ParsedInput*> all;
-  for (const ParsedInput& p : in.parsed) all.push_back(&p);
-  InputMappingOptions options;
-  if (o.scale_option != nullptr && o.scale_option->count() > 0) options.grid.scale_exponent = o.scale;
-  options.grid.snap = o.snap;
-  options.common_offset = load.common_offset;
-  options.require_grid = load.require_grid;
-  std::optional<Stage> mapping_stage;
-  mapping_stage.emplace("mapping the inputs onto the grid and validating them");
-  auto mapping = map_inputs(all, options);
-  mapping_stage.reset();
-  if (!mapping) return mapping.error();
-  in.mapping = std::move(mapping).value();
-  if (in.mapping.path == SumPath::Rational) {
-    std::cerr << "msum: note: no integer grid holds the input exactly (" << in.mapping.reason
-              << "); computing on the exact rational path (slower)\n";
+  auto mapped = map_parsed(std::move(in), o, load, true);
+  if (mapped) mapped.value().ms_read = clock.milliseconds();
+  return mapped;
+}
+
+Result<Inputs> load_texts(const std::vector<NamedText>& texts, const InputOptions& o, const LoadOptions& load) {
+  Stopwatch clock;
+  Inputs in;
+  for (const NamedText& t : texts) {
+    const Stage reading("reading " + t.name);
+    auto parsed = parse_polygon_text(t.text, t.name, t.name);  // the format from the name's extension
+    if (!parsed) return parsed.error();
+    for (const std::string& note : parsed.value().notes) in.notes.push_back(note);
+    in.parsed.push_back(std::move(parsed).value());
   }
-  in.ms_read = clock.milliseconds();
-  return in;
+  auto mapped = map_parsed(std::move(in), o, load, false);
+  if (mapped) mapped.value().ms_read = clock.milliseconds();
+  return mapped;
 }
 
 void report_snapping(const Inputs& in) {

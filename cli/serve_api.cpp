@@ -67,9 +67,9 @@ class OptionReader {
     if (!v->is_string()) throw BadRequest{std::string("option \"") + key + "\" must be a string"};
     return v->get<std::string>();
   }
-  bool flag(const char* key) {
+  bool flag(const char* key, bool fallback = false) {
     const json* v = find(key);
-    if (v == nullptr) return false;
+    if (v == nullptr) return fallback;
     if (!v->is_boolean()) throw BadRequest{std::string("option \"") + key + "\" must be true or false"};
     return v->get<bool>();
   }
@@ -185,7 +185,7 @@ ApiResponse sum_request(const json& request) {
   m.decomposition_q = o.text("decomposition-q");
   m.direction = o.text("direction");
   m.union_method = o.text("union");
-  const bool tight = o.flag("tight");
+  const bool tight = o.flag("tight", true);  // as the CLI's --format json
   const bool details = o.flag("details");
   auto input_options = read_input_options(o);
   o.finish();

@@ -28,6 +28,7 @@ struct SumArgs {
   bool tight = false;
   bool exact_area = false;
   CLI::Option* summary_option = nullptr;
+  CLI::Option* tight_option = nullptr;  ///< --tight / --no-tight given (default: on for json)
 };
 
 // Results of sum_inputs are in input units already.
@@ -69,7 +70,8 @@ int run_sum(const SumArgs& args) {
 
   SumOptions sum_options = options.value();
   sum_options.keep_details = format.value() == Format::Svg || !args.svg.empty();
-  sum_options.tight_set = args.tight;
+  // The tight set is part of the exact JSON answer unless --no-tight; other formats on --tight.
+  sum_options.tight_set = args.tight_option->count() > 0 ? args.tight : format.value() == Format::Json;
   sum_options.force_rational = force_rational(args.input);
   Stopwatch sum_clock;
   auto result = compute_sum(in, sum_options);
@@ -121,10 +123,10 @@ Command add_sum_command(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_option("--svg", args->svg, "Also write an SVG picture of inputs, pieces, sum and arrangement to FILE")
       ->type_name("FILE");
-  cmd->add_flag("--tight", args->tight,
+  args->tight_option = cmd->add_flag("--tight,!--no-tight", args->tight,
                 "Also compute the tight set: placements where Q touches P without overlapping inside the sum "
                 "(exact fits); written by every format but dat (json exactly; wkt, geojson and svg for viewing), "
-                "counted in the summary. Builds the full arrangement");
+                "counted in the summary [default: on for --format json, off otherwise]");
   args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
                                        "Print a human summary (sizes, exact area, stage times) on stderr "
                                        "[default: only with -o]");

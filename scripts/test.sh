@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 asan=${MSUM_ASAN:-1}
-deps=(--with-cgal)
+deps=(--with-cgal --with-browser)  # the browser: tests/cli/serve_page.sh (headless Chromium)
 [[ "$asan" == 0 ]] || deps+=(--with-fuzz)
 bash scripts/deps.sh "${deps[@]}"
 step_start=$SECONDS

@@ -11,8 +11,14 @@ for d in slab angle-bisector greedy-convex; do
     || fail "tight segment from (3/2,3/2) to (3/2,5/2) in input units ($d): $(grep tight "$TMP/out")"
   expect_err "tight set +0 points, 1 segment" "summary counts the tight set ($d)"
 done
-run sum "$TMP/u.dat" "$TMP/sq.dat" --format json; expect_rc 0 "no --tight"
-grep -q '"tight"' "$TMP/out" && fail "without --tight the JSON has no tight set"
+# JSON carries the tight set by default (issue 8); --no-tight leaves it out; other formats need --tight.
+run sum "$TMP/u.dat" "$TMP/sq.dat" --format json; expect_rc 0 "json without --tight"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["tight"]["segments"]) == 1, d["tight"]' "$TMP/out" ||
+  fail "--format json has the tight set by default"
+run sum "$TMP/u.dat" "$TMP/sq.dat" --format json --no-tight; expect_rc 0 "--no-tight"
+grep -q '"tight"' "$TMP/out" && fail "--no-tight: the JSON has no tight set"
+run sum "$TMP/u.dat" "$TMP/sq.dat" --format wkt; expect_rc 0 "wkt without --tight"
+grep -q "LINESTRING" "$TMP/out" && fail "wkt without --tight has no tight set"
 
 # Every format but dat carries the tight set (DESIGN.md).
 run sum "$TMP/u.dat" "$TMP/sq.dat" --tight --format wkt; expect_rc 0 "--tight --format wkt"

@@ -84,12 +84,20 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   }
   stats.method_run = run.method;
   std::vector<ConvexPiece> sums;  // the decomposition methods' convex sums
+  // The tight set needs the unfilled inputs (a hole that Q fits exactly holds a tight point).
+  // The reduced convolution sums them to the same set and reads T off its own map. The full
+  // convolution may not take them: its winding number at z is the Euler characteristic of
+  // P meeting z - Q, zero where z - Q encloses a hole of P (the filter fills every such hole), so
+  // it sums the filled inputs and T comes from the reduced convolution's map as for the
+  // decompositions (regression: tests/fuzz/corpus/sum/pwh1+deg_square).
+  const bool unfilled = options.tight_set && stats.holes_filled > 0;
+  const bool tight_from_engine = run.method == SumMethod::ReducedConvolution;
   if (is_convolution(run.method)) {
-    // The tight set needs the unfilled inputs (a hole that Q fits exactly holds a tight point);
-    // their sum is the same set.
-    const bool unfilled = options.tight_set && stats.holes_filled > 0;
-    detail::sum_by_convolution(unfilled ? p : p_filled, unfilled ? q : q_filled, run.method, options, result,
-                               choice && !choice->segments.empty() && !unfilled ? &choice->segments : nullptr);
+    const bool raw = unfilled && tight_from_engine;
+    SumOptions engine = options;
+    engine.tight_set = options.tight_set && tight_from_engine;
+    detail::sum_by_convolution(raw ? p : p_filled, raw ? q : q_filled, run.method, engine, result,
+                               choice && !choice->segments.empty() && !raw ? &choice->segments : nullptr);
     stats.ms_convex_sums += ms_choice;  // auto generated the segments
   } else {
     stats.decomposition_p_run = run.decomposition_p.method;
@@ -105,7 +113,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     detail::unite_sums(sums, run, result);
   }
 
-  if (options.tight_set && !is_convolution(run.method)) {
+  if (options.tight_set && !tight_from_engine) {
     // T does not depend on the method: every method reads it off the reduced convolution's
     // arrangement (docs/design/convolution.md). The hole filter keeps the set but can lose tight
     // placements (Q fitting a hole exactly), so T comes from the unfilled inputs; their convex
@@ -113,7 +121,8 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
     result.has_tight_set = true;
     t0 = std::chrono::steady_clock::now();
     const Stage tight("computing the tight set");
-    result.tight = detail::tight_set_by_convolution(p, q, stats.holes_filled == 0 ? &sums : nullptr);
+    const bool reuse = stats.holes_filled == 0 && !is_convolution(run.method);
+    result.tight = detail::tight_set_by_convolution(p, q, reuse ? &sums : nullptr);
     stats.ms_tight = detail::ms_since(t0);
   }
 

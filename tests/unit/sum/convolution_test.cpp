@@ -127,5 +127,22 @@ TEST(AutoMethod, AnExplicitMethodIsRunAsAsked) {
   }
 }
 
+// Regression (fuzz corpus pwh1+deg_square): with the tight set asked for, the full convolution
+// summed the unfilled inputs, and its winding number is zero where z - Q encloses P's hole.
+TEST(FullConvolution, HoleCoveredByQWithTheTightSet) {
+  const PolygonSet frame = set_of({square(0, 0, 100), square(30, 30, 40)});
+  const PolygonSet big = set_of({square(0, 0, 100)});
+  SumOptions o;
+  o.method = SumMethod::FullConvolution;
+  o.tight_set = true;
+  const SumResult full = minkowski_sum(frame, big, o).take();
+  o.method = SumMethod::Decomposition;
+  const SumResult reference = minkowski_sum(frame, big, o).take();
+  EXPECT_EQ(full.polygons, reference.polygons);
+  ASSERT_EQ(full.polygons.size(), 1u);
+  EXPECT_TRUE(full.polygons[0].holes.empty());
+  EXPECT_EQ(full.tight, reference.tight);
+}
+
 }  // namespace
 }  // namespace msum

@@ -40,30 +40,49 @@ double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
 
 // Chooses the candidate-pair search. The box scan costs about 1.5 ns per pair of segments whose
 // x ranges overlap (X) plus 20 ns per pair whose boxes overlap (B); the Bentley-Ottmann sweep
-// (sweep_pairs.cpp) about 30 ns per (n + k) log2 n, k <= B the pairs that meet (measured by
-// msum_sweep_bench on long parallel segments, a fan, short random segments and a grid). X is
-// counted exactly by binary search over the sorted left ends; B is estimated from 64 evenly
-// spaced segments. Many long segments whose boxes overlap little (nearly parallel edges) choose
-// the sweep; everyday inputs (short edges, or many crossings) keep the box scan.
-bool use_sweep(const std::vector<Seg>& segs) {
+// (sweep_pairs.cpp) about 30 ns per (n + k) log2 n, k the pairs that meet (measured by
+// msum_sweep_bench on long nearly parallel segments, a fan, short random segments, a grid and
+// star-shaped random polygons). X, B and k are estimated from 64 evenly spaced segments (X by
+// binary search over the sorted left ends), k by a test in doubles (a cost estimate
+// only: which pairs meet is decided exactly later). Many long segments whose boxes overlap but
+// which rarely meet (nearly parallel or radial edges) choose the sweep; everyday inputs (short
+// edges, or many crossings) keep the box scan.
+bool approx_meet(const Seg& s, const Seg& t, const std::vector<RatPoint>& pool) {
+  const RatPoint &a = pool[s.a], &b = pool[s.b], &c = pool[t.a], &d = pool[t.b];
+  auto side = [](const RatPoint& p, const RatPoint& q, const RatPoint& r) {
+    return (q.fx() - p.fx()) * (r.fy() - p.fy()) - (q.fy() - p.fy()) * (r.fx() - p.fx());
+  };
+  return side(a, b, c) * side(a, b, d) <= 0 && side(c, d, a) * side(c, d, b) <= 0;
+}
+
+bool use_sweep(const std::vector<Seg>& segs, const std::vector<RatPoint>& pool) {
   const std::size_t n = segs.size();
   if (n < 256) return false;
-  std::vector<double> left(n);
-  for (std::size_t i = 0; i < n; ++i) left[i] = segs[i].xlo;
-  double x_pairs = 0, sampled_x = 0, sampled_box = 0;
+  // The segments are sorted by their left ends: the pairs overlapping segment i in x are the
+  // segments after it whose left end is at most its right end.
+  auto x_overlaps_end = [&](std::size_t i) {
+    return static_cast<std::size_t>(
+        std::upper_bound(segs.begin() + static_cast<std::ptrdiff_t>(i) + 1, segs.end(), segs[i].xhi,
+                         [](double x, const Seg& s) { return x < s.xlo; }) - segs.begin());
+  };
   const std::size_t step = std::max<std::size_t>(1, n / 64);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto end = static_cast<std::size_t>(std::upper_bound(left.begin(), left.end(), segs[i].xhi) - left.begin());
-    const double overlaps = static_cast<double>(end - i - 1);
-    x_pairs += overlaps;
-    if (i % step != 0) continue;
-    sampled_x += overlaps;
-    for (std::size_t j = i + 1; j < end; ++j) sampled_box += !(segs[j].ylo > segs[i].yhi || segs[j].yhi < segs[i].ylo);
+  double sampled = 0, sampled_x = 0, sampled_box = 0, sampled_meet = 0;
+  for (std::size_t i = 0; i < n; i += step) {
+    const std::size_t end = x_overlaps_end(i);
+    ++sampled;
+    sampled_x += static_cast<double>(end - i - 1);
+    for (std::size_t j = i + 1; j < end; ++j) {
+      if (segs[j].ylo > segs[i].yhi || segs[j].yhi < segs[i].ylo) continue;
+      ++sampled_box;
+      sampled_meet += approx_meet(segs[i], segs[j], pool);
+    }
   }
+  const double x_pairs = sampled_x * static_cast<double>(n) / sampled;
   if (x_pairs < 64.0 * static_cast<double>(n)) return false;  // the scan is near linear already
   const double box_pairs = sampled_x > 0 ? x_pairs * (sampled_box / sampled_x) : 0;
+  const double meeting = sampled_x > 0 ? x_pairs * (sampled_meet / sampled_x) : 0;
   const double scan_cost = 1.5 * x_pairs + 20 * box_pairs;
-  const double sweep_cost = 30 * (static_cast<double>(n) + box_pairs) * std::log2(static_cast<double>(n));
+  const double sweep_cost = 30 * (static_cast<double>(n) + meeting) * std::log2(static_cast<double>(n));
   return sweep_cost < scan_cost;
 }
 
@@ -110,6 +129,18 @@ std::vector<PoolKey> pool_keys(const std::vector<RatPoint>& pool, std::size_t fi
                        p.is_small() ? kExactDouble | kFilterable : p.filterable() ? kFilterable : 0u};
   }
   return keys;
+}
+
+// Sorts keys lexicographically by their points: by the doubles alone when every key is exact (the
+// common case: integer inputs), else by `less` (filtered, with an exact fallback).
+template <class Less>
+void sort_keys(std::vector<PoolKey>& keys, const Less& less) {
+  const bool exact = std::all_of(keys.begin(), keys.end(), [](const PoolKey& k) { return (k.flags & kExactDouble) != 0; });
+  if (exact) {
+    std::sort(keys.begin(), keys.end(), [](const PoolKey& a, const PoolKey& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  } else {
+    std::sort(keys.begin(), keys.end(), less);
+  }
 }
 
 // Permutes the pool into the order of `keys` (position k receives point keys[k].index) in place
@@ -167,7 +198,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
   std::vector<std::uint32_t> input_point;  // old pool index -> its distinct point
   {
     std::vector<PoolKey> keys = pool_keys(pool, 0, pool.size());
-    std::sort(keys.begin(), keys.end(), by_point);
+    sort_keys(keys, by_point);
     input_point = sort_and_merge(pool, keys);
   }
   const std::size_t distinct = pool.size();  // crossings are appended after these
@@ -266,7 +297,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
     splits.emplace_back(j, p);
   };
   const bool sweep_pairs = options.pair_search == PairSearch::Sweep ||
-                           (options.pair_search == PairSearch::Auto && use_sweep(segs));
+                           (options.pair_search == PairSearch::Auto && use_sweep(segs, pool));
   if (sweep_pairs) {
     std::vector<SweepSegment> sweep(segs.size());
     for (std::size_t i = 0; i < segs.size(); ++i) sweep[i] = {segs[i].a, segs[i].b};
@@ -286,7 +317,7 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
   // Merge equal points: vertex ids in lexicographic order. The input points are sorted and
   // distinct already; sort the crossings alone and merge the two lists.
   std::vector<PoolKey> keys = pool_keys(pool, distinct, pool.size());
-  std::sort(keys.begin(), keys.end(), by_point);
+  sort_keys(keys, by_point);
   {
     std::vector<PoolKey> merged(pool.size());
     const std::vector<PoolKey> inputs = pool_keys(pool, 0, distinct);

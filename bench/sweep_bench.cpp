@@ -11,7 +11,10 @@
 //   parallel  n long nearly parallel segments (0, 1000 i)-(10^6, 1000 i + 999): k = 0, B = n^2 / 2;
 //   fan       n spikes from one centre, evenly spread directions: k = n^2 / 2;
 //   short     n random segments of length about 2 * 10^6 / sqrt(n) in [0, 10^6]^2: k about n;
-//   grid      n / 2 horizontal and n / 2 vertical long segments: k = n^2 / 4.
+//   grid      n / 2 horizontal and n / 2 vertical long segments: k = n^2 / 4;
+//   radial    the edges of two star-shaped polygons of n / 2 vertices each at random angles and radii
+//             in [10^5, 10^6] (as the Boolean benchmark's random families): long, nearly radial
+//             edges whose boxes overlap often but which rarely meet (k about 2n).
 // Sizes 1000, 4000, 16000, every run registered (the longest, the sweep on the 16000 grid, takes
 // about 20 s; the 16000 fan reports 1.3e8 pairs, 1 GB of output, and needs about 3 GB).
 // Counters: pairs (k), and the kernel's filtered / exact predicate and construction counts per run.
@@ -85,6 +88,27 @@ Input grid(int n) {
   return in;
 }
 
+Input radial(int n) {
+  std::mt19937_64 rng(20261222 + static_cast<std::uint64_t>(n));
+  Input in;
+  const double two_pi = 6.283185307179586;
+  for (int polygon = 0; polygon < 2; ++polygon) {
+    std::vector<double> angles(static_cast<std::size_t>(n / 2));
+    for (double& a : angles) a = two_pi * static_cast<double>(rng() % 1'000'000'007) / 1'000'000'007.0;
+    std::sort(angles.begin(), angles.end());
+    std::vector<Point> ring;
+    for (double a : angles) {
+      const double r = 1e5 + static_cast<double>(rng() % 900'001);
+      ring.push_back({std::llround(r * std::cos(a)), std::llround(r * std::sin(a))});
+    }
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point &p = ring[i], &q = ring[(i + 1) % ring.size()];
+      if (p != q) in.add(p.x, p.y, q.x, q.y);
+    }
+  }
+  return in;
+}
+
 // The box-scan baseline (see the file comment).
 double down(double v) { return v - std::fabs(v) * 0x1p-49 - 0x1p-1000; }
 double up(double v) { return v + std::fabs(v) * 0x1p-49 + 0x1p-1000; }
@@ -154,7 +178,7 @@ void register_all() {
     const char* name;
     Input (*make)(int);
   };
-  const Family families[] = {{"parallel", parallel}, {"fan", fan}, {"short", short_segments}, {"grid", grid}};
+  const Family families[] = {{"parallel", parallel}, {"fan", fan}, {"short", short_segments}, {"grid", grid}, {"radial", radial}};
   for (const Family& f : families) {
     for (int n : {1000, 4000, 16000}) {
       auto in = std::make_shared<const Input>(f.make(n));

@@ -76,7 +76,6 @@ int run_decompose(const DecomposeArgs& args) {
   std::vector<std::string> specs{args.a};
   if (!args.with.empty()) specs.push_back(args.with);
   LoadOptions load;
-  load.require_grid = true;  // the decompositions run on the grid only
   auto inputs = load_inputs(specs, args.input, load);
   if (!inputs) return report(inputs.error());
   const Inputs& in = inputs.value();

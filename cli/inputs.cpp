@@ -42,7 +42,6 @@ Result<Inputs> map_parsed(Inputs in, const InputOptions& o, const LoadOptions& l
   if ((o.scale_option != nullptr && o.scale_option->count() > 0) || o.scale_set) options.grid.scale_exponent = o.scale;
   options.grid.snap = o.snap;
   options.common_offset = load.common_offset;
-  options.require_grid = load.require_grid;
   std::optional<Stage> mapping_stage;
   mapping_stage.emplace("mapping the inputs onto the grid and validating them");
   auto mapping = map_inputs(all, options);

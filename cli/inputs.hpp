@@ -34,7 +34,6 @@ struct Inputs {
 
 struct LoadOptions {
   bool common_offset = false;  ///< msum boolean: one translation for both inputs
-  bool require_grid = false;   ///< msum decompose: grid methods only
 };
 
 /// Reads every spec, maps them all at once (map_inputs) and validates. Errors name the file. On

@@ -22,7 +22,10 @@ Result<DecomposeOutcome> compute_decompose(const Inputs& in, const Decomposition
   Result<Decomposition> decomposition = Decomposition{};
   {
     const Stage stage("decomposing " + in.parsed[0].file);
-    if (in.parsed.size() < 2) {
+    if (in.mapping.path == SumPath::Rational) {
+      // No grid holds the inputs: the exact rational slab (pieces already in input units).
+      decomposition = decompose_rational(in.mapping.exact[0], options);
+    } else if (in.parsed.size() < 2) {
       decomposition = decompose(in.mapping.sets[0], options);
     } else if (auto both = decompose_mixed(in.mapping.sets[0], in.mapping.sets[1])) {
       decomposition = std::move(both.value().p);
@@ -37,6 +40,7 @@ Result<DecomposeOutcome> compute_decompose(const Inputs& in, const Decomposition
     return e;
   }
   const Decomposition& d = decomposition.value();
+  if (in.mapping.path == SumPath::Rational) return DecomposeOutcome{d.pieces, d.metrics};
   return DecomposeOutcome{input_units(in.mapping, 0)(d.pieces), d.metrics};
 }
 

@@ -23,7 +23,8 @@ struct DecomposeOutcome {
   DecompositionMetrics metrics;
 };
 /// Input 0 decomposed; with a second input (--with, method mixed) for the mixed cost of 0 + 1.
-/// Inputs must be on the grid (LoadOptions::require_grid). Errors name the input's file.
+/// Inputs that no grid holds take the exact rational slab (decompose_rational; other methods
+/// exit 4 there). Errors name the input's file.
 Result<DecomposeOutcome> compute_decompose(const Inputs& inputs, const DecompositionOptions& options);
 /// What `msum decompose --format json` prints: the pieces exactly and the metrics.
 std::string decompose_json(const DecomposeOutcome& outcome);

@@ -232,7 +232,6 @@ ApiResponse decompose_request(const json& request) {
   if (texts.size() == 2 && options.method != DecompositionMethod::Mixed)
     return error_response(usage_error("a second input is the partner of method mixed; it means nothing for " + method_name));
   LoadOptions load;
-  load.require_grid = true;  // the decompositions run on the grid only
   auto inputs = load_texts(texts, input_options.value(), load);
   if (!inputs) return error_response(inputs.error());
   auto outcome = compute_decompose(inputs.value(), options);

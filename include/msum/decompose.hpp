@@ -88,6 +88,15 @@ Result<Decomposition> decompose(const PolygonWithHoles& polygon, const Decomposi
 /// All components of a set, pieces concatenated and metrics summed.
 Result<Decomposition> decompose(const PolygonSet& set, const DecompositionOptions& options);
 
+/// The decomposition of polygons that no integer grid holds (the exact rational path, DESIGN.md;
+/// docs/design/rational.md): `slab` only, chords parallel to options.direction, every
+/// coordinate an exact rational. The polygons must be valid (from_rat_rings: outer rings
+/// counter-clockwise, holes clockwise). Metrics: pieces, reflex vertices, Steiner points,
+/// chords, largest piece and chord length as decompose() reports them; degree_squares and
+/// max_degree are not computed on this path (0). Any other method: ErrorCode::OutOfRange,
+/// saying that those methods need a grid and that slab does not.
+Result<Decomposition> decompose_rational(const RatPolygonSet& set, const DecompositionOptions& options);
+
 /// Section 5.2 / Appendix A: decompositions of P and Q, without Steiner points, minimising
 /// c(D_PQ) = k_Q (2 Delta_P + pi_P) + k_P (2 Delta_Q + pi_Q) (k pieces, Delta total diagonal
 /// length, pi perimeter). With `fixed_q`, Q keeps that decomposition and only P is chosen.

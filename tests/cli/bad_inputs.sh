@@ -51,12 +51,16 @@ done
 
 # What the grid cannot hold is summed exactly (issue 7 item 5): translated onto the grid, or on the
 # exact rational path; --snap rounds instead and reports how far the input moved. msum decompose
-# has grid methods only and still refuses (4) what no grid holds.
+# has the rational slab there and refuses (4) every other method, naming slab.
 R="$DATA/regress"
 run sum "$R/integer-beyond-2-31-translated.dat" "$TMP/good.dat"; expect_rc 0 "3000000000 fits translated"
 run sum "$R/third-not-a-decimal.dat" "$TMP/good.dat"; expect_rc 0 "1/3 on the rational path"
 expect_err "exact rational path" "1/3 tells the rational path"
 run sum "$R/third-not-a-decimal.dat" "$TMP/good.dat" --snap; expect_rc 0 "1/3 --snap"
 expect_err "snapped" "1/3 --snap reports the snapping"
-run decompose "$R/third-not-a-decimal.dat" --method slab; expect_rc 4 "decompose 1/3 needs a grid"
+run decompose "$R/third-not-a-decimal.dat" --method slab --format json; expect_rc 0 "decompose 1/3 --method slab"
+grep -qF '["1/3","0"]' "$TMP/out" || fail "decompose 1/3 keeps the exact vertex: $(head -c 300 "$TMP/out")"
+expect_err "exact rational path" "decompose 1/3 tells the rational path"
+run decompose "$R/third-not-a-decimal.dat" --method angle-bisector; expect_rc 4 "decompose 1/3 angle-bisector needs a grid"
+expect_err "method slab" "decompose 1/3 angle-bisector names slab"
 finish

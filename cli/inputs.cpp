@@ -2,11 +2,14 @@
 // Loads command inputs: parse each file, one choose_grid call for all, validate into PolygonSets.
 #include "inputs.hpp"
 
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <optional>
 
 #include "msum/budget.hpp"
 
+#include "feature_select.hpp"
 #include "stopwatch.hpp"
 
 namespace msum::cli {
@@ -21,9 +24,10 @@ void add_input_options(CLI::App& command, InputOptions& o) {
   command.add_flag("--snap", o.snap,
                    "Round coordinates that are not exact at the chosen scale to the nearest grid point "
                    "(and report how far they moved) instead of computing on the exact rational path");
-  command.add_option("--feature", o.feature, "GeoJSON input: which feature of a FeatureCollection to read (0-based)")
-      ->type_name("N")
-      ->check(CLI::NonNegativeNumber)
+  command.add_option("--feature", o.feature,
+                     "GeoJSON input: which feature of a FeatureCollection to read, by 0-based index N or by a "
+                     "property, KEY=VALUE (--feature name=Israel)")
+      ->type_name("N|KEY=VALUE")
       ->capture_default_str();
   command.add_option("--path", o.path,
                      "auto: the integer grid where one holds the inputs, else the exact rational path; "
@@ -58,15 +62,45 @@ Result<Inputs> map_parsed(Inputs in, const InputOptions& o, const LoadOptions& l
   return in;
 }
 
+// The ParseOptions for input `name` whose text is `text`: the feature selector resolved to an index
+// (GeoJSON inputs only; the others ignore it, as the reader does).
+Result<ParseOptions> parse_options_for(std::string_view text, const std::string& name, const std::string& selector) {
+  ParseOptions options;
+  if (!is_geojson_name(name)) return options;
+  auto index = resolve_feature(text, name, selector);
+  if (!index) return index.error();
+  options.feature = index.value();
+  return options;
+}
+
+// The whole file, or nothing when it cannot be read (parse_polygon_file then says why).
+std::optional<std::string> file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return std::nullopt;
+  return text;
+}
+
 }  // namespace
 
 Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOptions& o, const LoadOptions& load) {
   Stopwatch clock;
   Inputs in;
-  ParseOptions parse_options;
-  parse_options.feature = o.feature;
+  if (auto e = check_feature_selector(o.feature)) return *e;
   for (const std::string& spec : specs) {
     const Stage reading("reading " + spec);
+    ParseOptions parse_options;
+    if (is_index_selector(o.feature)) {
+      parse_options.feature = std::stoi(o.feature);
+    } else if (is_geojson_name(spec)) {
+      // KEY=VALUE needs the properties: the file is read here once more than the reader reads it.
+      if (std::optional<std::string> text = file_text(spec)) {
+        auto resolved = parse_options_for(*text, spec, o.feature);
+        if (!resolved) return resolved.error();
+        parse_options = resolved.value();
+      }
+    }
     auto parsed = parse_polygon_file(spec, parse_options);
     if (!parsed) return parsed.error();
     for (const std::string& note : parsed.value().notes) std::cerr << "msum: note: " << note << '\n';
@@ -80,9 +114,13 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
 Result<Inputs> load_texts(const std::vector<NamedText>& texts, const InputOptions& o, const LoadOptions& load) {
   Stopwatch clock;
   Inputs in;
+  if (auto e = check_feature_selector(o.feature)) return *e;
   for (const NamedText& t : texts) {
+    if (auto e = check_feature_selector(t.feature.empty() ? o.feature : t.feature)) return *e;
     const Stage reading("reading " + t.name);
-    auto parsed = parse_polygon_text(t.text, t.name, t.name);  // the format from the name's extension
+    auto parse_options = parse_options_for(t.text, t.name, t.feature.empty() ? o.feature : t.feature);
+    if (!parse_options) return parse_options.error();
+    auto parsed = parse_polygon_text(t.text, t.name, t.name, parse_options.value());  // the format from the extension
     if (!parsed) return parsed.error();
     for (const std::string& note : parsed.value().notes) in.notes.push_back(note);
     in.parsed.push_back(std::move(parsed).value());

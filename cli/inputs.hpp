@@ -16,7 +16,7 @@ struct InputOptions {
   CLI::Option* scale_option = nullptr;  ///< set by add_input_options; counts whether --scale was given
   bool scale_set = false;               ///< --scale given by other means (msum serve's "scale" option)
   bool snap = false;
-  int feature = 0;
+  std::string feature = "0";  ///< --feature SEL: N (0-based) or KEY=VALUE (feature_select.hpp)
   std::string path = "auto";  ///< --path: auto (grid where one fits) or rational (force the slow path)
 };
 
@@ -43,10 +43,11 @@ Result<Inputs> load_inputs(const std::vector<std::string>& specs, const InputOpt
                            const LoadOptions& load = {});
 
 /// One input given as text (msum serve): its file name (whose extension names the format, as for
-/// a file; no ":K" selector) and its contents.
+/// a file; no ":K" selector), its contents, and its own feature selector (empty: the options').
 struct NamedText {
   std::string name;
   std::string text;
+  std::string feature;
 };
 
 /// load_inputs for texts already in memory: nothing is read from the file system, and notes are

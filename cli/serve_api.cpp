@@ -4,12 +4,14 @@
 
 #include <functional>
 #include <new>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string_view>
 #include <vector>
 
 #include "exit_codes.hpp"
+#include "heap_accounting.hpp"
 #include "inputs.hpp"
 #include "method_options.hpp"
 #include "msum/budget.hpp"
@@ -79,6 +81,17 @@ class OptionReader {
     if (!v->is_number_integer()) throw BadRequest{std::string("option \"") + key + "\" must be an integer"};
     return v->get<int>();
   }
+  /// A feature selector: "N", "KEY=VALUE" or a non-negative integer (as --feature takes them).
+  std::string selector(const char* key, std::string fallback = {}) {
+    const json* v = find(key);
+    if (v == nullptr) return fallback;
+    return selector_value(*v, std::string("option \"") + key + "\"");
+  }
+  static std::string selector_value(const json& v, const std::string& what) {
+    if (v.is_number_unsigned()) return std::to_string(v.get<unsigned long long>());
+    if (v.is_string()) return v.get<std::string>();
+    throw BadRequest{what + " must be a feature index (a non-negative integer) or a \"KEY=VALUE\" string"};
+  }
   void finish() const {
     for (const auto& [key, value] : options_.items())
       if (used_.count(key) == 0) throw BadRequest{"unknown option \"" + key + "\""};
@@ -105,13 +118,18 @@ std::vector<NamedText> read_inputs(const json& request, std::size_t fewest, std:
   for (const json& input : *it) {
     if (!input.is_object() || !input.contains("name") || !input.contains("text") || !input["name"].is_string() ||
         !input["text"].is_string())
-      throw BadRequest{"each input must be {\"name\": string, \"text\": string}"};
-    texts.push_back({input["name"].get<std::string>(), input["text"].get<std::string>()});
+      throw BadRequest{"each input must be {\"name\": string, \"text\": string} (and optionally \"feature\")"};
+    for (const auto& [key, value] : input.items())
+      if (key != "name" && key != "text" && key != "feature") throw BadRequest{"unknown input key \"" + key + "\""};
+    std::string feature;
+    if (auto f = input.find("feature"); f != input.end() && !f->is_null())
+      feature = OptionReader::selector_value(*f, "an input's \"feature\"");
+    texts.push_back({input["name"].get<std::string>(), input["text"].get<std::string>(), std::move(feature)});
   }
   return texts;
 }
 
-// --scale, --snap and --path (--feature is not offered: texts are read with the default feature).
+// --scale, --snap, --feature and --path (an input's own "feature" overrides the option for it).
 Result<InputOptions> read_input_options(OptionReader& o) {
   InputOptions in;
   if (std::optional<int> scale = o.integer("scale")) {
@@ -121,6 +139,7 @@ Result<InputOptions> read_input_options(OptionReader& o) {
     in.scale_set = true;
   }
   in.snap = o.flag("snap");
+  in.feature = o.selector("feature", "0");
   in.path = o.text("path", "auto");
   if (in.path != "auto" && in.path != "rational") return usage_error("path must be auto or rational (got '" + in.path + "')");
   return in;
@@ -259,11 +278,18 @@ ApiResponse boolean_request(const json& request) {
 // Parses the body, then runs `handle` under a Budget with the request time limit.
 ApiResponse run_request(const std::string& body, const ApiLimits& limits,
                         const std::function<ApiResponse(const json&)>& handle) {
+  // With a memory limit, the request's heap is counted from here: its parsed JSON included.
+  std::optional<HeapBaseline> heap_zero;
+  if (limits.max_memory_bytes) heap_zero.emplace();
   const json request = json::parse(body, nullptr, false);
   if (request.is_discarded()) return api_error(400, "the request body is not valid JSON");
   if (!request.is_object()) return api_error(400, "the request body must be a JSON object");
   Limits budget_limits;
   budget_limits.timeout = limits.request_timeout;
+  if (limits.max_memory_bytes) {
+    budget_limits.max_memory_bytes = limits.max_memory_bytes;
+    budget_limits.memory_probe = &thread_heap_bytes;
+  }
   Budget budget(budget_limits);
   const BudgetScope scope(&budget);
   try {

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
+#include <optional>
 #include <string>
 
 namespace msum::cli {
@@ -14,6 +16,8 @@ struct ApiResponse {
 
 struct ApiLimits {
   std::chrono::nanoseconds request_timeout{std::chrono::seconds(30)};
+  /// Heap bytes one request may hold (heap_accounting.hpp; enable_heap_accounting() must have run).
+  std::optional<std::size_t> max_memory_bytes;
 };
 
 /// POST /api/sum, /api/decompose and /api/boolean: {"inputs": [{"name", "text"}, ...],

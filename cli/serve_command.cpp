@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "heap_accounting.hpp"
 #include "method_options.hpp"
 #include "serve_api.hpp"
 #include "web_assets.hpp"
@@ -24,6 +25,7 @@ struct ServeArgs {
   int port = 8080;
   std::size_t max_body = std::size_t{16} << 20;
   double request_timeout = 30;
+  double max_memory_mb = 0;  ///< > 0: the heap bytes one request may hold, in MB (2^20 bytes)
   int threads = 0;
   bool quiet = false;
 };
@@ -137,6 +139,10 @@ int run_serve(const ServeArgs& args) {
   server.set_payload_max_length(args.max_body);
   ApiLimits limits;
   limits.request_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(std::ceil(args.request_timeout * 1e9)));
+  if (args.max_memory_mb > 0) {
+    limits.max_memory_bytes = static_cast<std::size_t>(std::ceil(args.max_memory_mb * 1024.0 * 1024.0));
+    enable_heap_accounting();  // before the pool's threads start
+  }
   add_routes(server, limits);
   if (!args.quiet) {
     auto log_mutex = std::make_shared<std::mutex>();
@@ -188,6 +194,11 @@ Command add_serve_command(CLI::App& app) {
                   "Wall time allowed per API request in SECONDS; past it the request answers 503")
       ->type_name("SECONDS")
       ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-memory", args->max_memory_mb,
+                  "Heap memory one API request may hold, in MB (2^20 bytes), counted per request; past it the "
+                  "request answers 503 (see docs/cli.md)")
+      ->type_name("MB")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", args->threads, "Requests served at once (default: httplib's pool size)")
       ->check(CLI::PositiveNumber);

@@ -38,7 +38,7 @@ struct ParseOptions {
 Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptions& options = {});
 /// The same from text already in memory (`format_hint` is an extension such as ".wkt").
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,
-                                       const std::string& file_name = "<input>");
+                                       const std::string& file_name = "<input>", const ParseOptions& options = {});
 
 /// Most digits a number token may have (numerator and denominator of p/q together, or the
 /// mantissa of a decimal); with exponents limited to |e| <= 1000, every admissible number has

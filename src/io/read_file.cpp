@@ -98,8 +98,8 @@ Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptio
 }
 
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,
-                                       const std::string& file_name) {
-  return dispatch(text, format_hint, file_name, 0, ParseOptions{});
+                                       const std::string& file_name, const ParseOptions& options) {
+  return dispatch(text, format_hint, file_name, 0, options);
 }
 
 }  // namespace msum

@@ -78,7 +78,7 @@ if(MSUM_BUILD_CLI)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
   file(GLOB web_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*.html ${CMAKE_CURRENT_SOURCE_DIR}/web/*.js
        ${CMAKE_CURRENT_SOURCE_DIR}/web/*.css)
-  set(web_examples examples/fig5.dat examples/fig5_q.dat examples/knife.dat examples/star.dat
+  set(web_examples examples/fig5.dat examples/fig5_q.dat examples/knife.dat examples/star.dat examples/shapes.geojson
       tests/data/cgal/test/l_shape.dat tests/data/cgal/test/pwh1.dat tests/data/cgal/test/pwh3.dat
       tests/data/cgal/test/small_robot.dat tests/data/cgal/test/small_convex_robot.dat
       tests/data/cgal/test/comb_part1.dat tests/data/cgal/test/comb_part2.dat

@@ -1,11 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
 # msum serve on loopback: every route and error status (the API answers the CLI's --format json),
-# then a bounded load of mixed good and bad requests after which the server still answers right.
+# --feature, the per-request memory limit, then a bounded load of mixed good and bad requests
+# after which the servers still answer right.
 source "$(dirname "$0")/common.bash"
 command -v curl >/dev/null || { echo "FAIL: curl is needed (scripts/deps.sh installs it)" >&2; exit 1; }
 CGAL=$DATA/cgal/test
 SERVERS=()
-URL_main="" URL_slow=""
+URL_main="" URL_slow="" URL_mem=""
 # Every server started is stopped at the end, whatever happened.
 cleanup() {
   local server
@@ -70,8 +71,14 @@ same_json_but_times() {
   fi
 }
 
+# same_json_but_times_of A B: the two files are equal but for lines of timings.
+same_json_but_times_of() {
+  diff <(grep -Ev '"(ms_[a-z_]+|milliseconds)":' "$1") <(grep -Ev '"(ms_[a-z_]+|milliseconds)":' "$2") >/dev/null
+}
+
 start main --max-body 200000
 start slow --request-timeout 0.001
+start mem --max-memory 2
 U=$URL_main
 
 # ---- GET routes ----
@@ -193,6 +200,59 @@ expect_status 503 "sum past --request-timeout 0.001"
 grep -q '"error":"time limit of 0.001 s reached' "$TMP/answer" || fail "503 tells the limit: $(cat "$TMP/answer")"
 grep -q '"exit_code":5' "$TMP/answer" || fail "503 has the CLI's status 5: $(cat "$TMP/answer")"
 
+# ---- --feature: by index or KEY=VALUE, for all inputs (options) or one (the input's own key) ----
+SHAPES=$DATA/../../examples/shapes.geojson
+"$MSUM" sum "$SHAPES" "$Q" --feature name=ell --format json >"$TMP/cli.json"
+"$MSUM" sum "$SHAPES" "$Q" --feature 2 --format json >"$TMP/cli2.json"
+same_json_but_times_of "$TMP/cli.json" "$TMP/cli2.json" || fail "--feature name=ell is --feature 2"
+"$MSUM" sum "$SHAPES" "$Q" --format json >"$TMP/cli0.json"
+same_json_but_times_of "$TMP/cli.json" "$TMP/cli0.json" && fail "--feature name=ell differs from feature 0"
+for options in '{"feature": "name=ell"}' '{"feature": 2}' '{"feature": "n=6"}'; do
+  request "$TMP/req.json" "$SHAPES" "$Q" -- "$options"
+  post "${U}api/sum" "$TMP/req.json"
+  expect_status 200 "sum with $options"
+  same_json_but_times "$TMP/cli.json" "sum with $options"
+done
+# an input's own "feature" (the page sends one per input) overrides the option
+sed 's/{"name": "shapes.geojson", /{"name": "shapes.geojson", "feature": "code=ELL", /' "$TMP/req.json" \
+  | sed 's/"options": {"feature": "n=6"}/"options": {"feature": 0}/' >"$TMP/req2.json"
+grep -q '"feature": "code=ELL"' "$TMP/req2.json" || fail "the test's request has an input feature"
+post "${U}api/sum" "$TMP/req2.json"
+expect_status 200 "sum with an input's feature"
+same_json_but_times "$TMP/cli.json" "sum with an input's feature"
+request "$TMP/req.json" "$SHAPES" "$Q" -- '{"feature": "name=circle"}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 422 "a feature no feature has"
+grep -q '"error":"shapes.geojson: no feature has name=circle (the collection has 3 features)"' "$TMP/answer" \
+  || fail "422 says which feature is missing: $(cat "$TMP/answer")"
+grep -q '"exit_code":2' "$TMP/answer" || fail "a missing feature is the CLI's status 2: $(cat "$TMP/answer")"
+run sum "$SHAPES" "$Q" --feature name=circle
+expect_rc 2 "--feature name=circle"
+expect_err 'shapes.geojson: no feature has name=circle' "--feature name=circle"
+request "$TMP/req.json" "$SHAPES" "$Q" -- '{"feature": 1.5}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 400 "a feature that is neither an index nor a string"
+
+# ---- 503: the per-request memory limit (--max-memory 2 counts each request's own heap) ----
+request "$TMP/heavy.json" "$CGAL/star_100_1.dat" "$CGAL/star_100_2.dat" -- '{"method": "decomposition"}'
+post "${URL_mem}api/sum" "$TMP/heavy.json"
+expect_status 503 "sum past --max-memory 2"
+grep -q '"error":"memory limit of 2 MB reached' "$TMP/answer" || fail "503 tells the memory limit: $(cat "$TMP/answer")"
+post "${URL_mem}api/sum" "$TMP/fig5.json"
+expect_status 200 "a small sum under --max-memory 2"
+"$MSUM" sum "$P" "$Q" --tight --format json >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "a small sum under --max-memory 2"
+post "${U}api/sum" "$TMP/heavy.json"
+expect_status 200 "the same heavy sum without a memory limit"
+# Heavy requests running at the same time do not count against a small one: 6 heavy and 6 small
+# at once; every heavy one fails, every small one succeeds.
+for i in $(seq 6); do echo "503 heavy.json"; echo "200 fig5.json"; done >"$TMP/mixed.txt"
+# shellcheck disable=SC2016
+xargs -P 6 -L 1 bash -c 'got=$(curl -s -o /dev/null -w "%{http_code}" -X POST --data-binary "@$3/$1" "$2")
+  [ "$got" = "$0" ] || echo "expected $0 for $1, got $got"' \
+  <<<"$(awk -v u="${URL_mem}api/sum" -v t="$TMP" '{ print $1, $2, u, t }' "$TMP/mixed.txt")" >"$TMP/mixed.err"
+[ ! -s "$TMP/mixed.err" ] || fail "concurrent requests under --max-memory: $(sort "$TMP/mixed.err" | uniq -c)"
+
 # ---- Load: 300 mixed requests, 4 at a time, each checked; then the server still answers right ----
 request "$TMP/good.json" "$CGAL/small_robot.dat" "$CGAL/l_shape.dat" -- '{}'
 request "$TMP/invalid.json" "$DATA/bad/self-intersection-bowtie.dat" "$TMP/b.dat" -- '{}'
@@ -200,13 +260,15 @@ request "$TMP/bool.json" "$TMP/a.dat" "$TMP/b.dat" -- '{"op": "xor"}'
 cp "$TMP/bad.json" "$TMP/short.json"
 printf '{"inputs": [' >"$TMP/broken.json"
 for i in $(seq 300); do
-  case $((i % 6)) in
-    0) echo "200 POST api/sum good.json" ;;
-    1) echo "422 POST api/sum invalid.json" ;;
-    2) echo "400 POST api/sum broken.json" ;;
-    3) echo "404 GET nowhere -" ;;
-    4) echo "200 POST api/boolean bool.json" ;;
-    5) echo "413 POST api/sum big.json" ;;
+  case $((i % 8)) in
+    0) echo "200 POST api/sum good.json $U" ;;
+    1) echo "422 POST api/sum invalid.json $U" ;;
+    2) echo "400 POST api/sum broken.json $U" ;;
+    3) echo "404 GET nowhere - $U" ;;
+    4) echo "200 POST api/boolean bool.json $U" ;;
+    5) echo "413 POST api/sum big.json $U" ;;
+    6) echo "503 POST api/sum heavy.json $URL_mem" ;;
+    7) echo "200 POST api/sum good.json $URL_mem" ;;
   esac
 done >"$TMP/load.txt"
 load_start=$(date +%s.%N)
@@ -215,7 +277,7 @@ xargs -P 4 -L 1 bash -c '
   if [ "$1" = GET ]; then got=$(curl -s -o /dev/null -w "%{http_code}" "$3$2")
   else got=$(curl -s -o /dev/null -w "%{http_code}" -X POST --data-binary "@$4/$5" "$3$2"); fi
   [ "$got" = "$0" ] || echo "expected $0 for $1 $2 $5, got $got"
-' <<<"$(awk -v u="$U" -v t="$TMP" '{ print $1, $2, $3, u, t, $4 }' "$TMP/load.txt")" >"$TMP/load.err"
+' <<<"$(awk -v t="$TMP" '{ print $1, $2, $3, $5, t, $4 }' "$TMP/load.txt")" >"$TMP/load.err"
 load_end=$(date +%s.%N)
 [ ! -s "$TMP/load.err" ] || fail "load: $(sort "$TMP/load.err" | uniq -c | head)"
 echo "load: 300 requests in $(echo "$load_end - $load_start" | bc 2>/dev/null || echo "?") s"
@@ -224,6 +286,10 @@ expect_status 200 "sum after the load"
 "$MSUM" sum "$P" "$Q" --tight --format json >"$TMP/cli.json"
 same_json_but_times "$TMP/cli.json" "sum after the load"
 kill -0 "${SERVERS[0]}" 2>/dev/null || fail "the server is still running after the load"
+post "${URL_mem}api/sum" "$TMP/fig5.json"
+expect_status 200 "a small sum under --max-memory after the load"
+same_json_but_times "$TMP/cli.json" "a small sum under --max-memory after the load"
+kill -0 "${SERVERS[2]}" 2>/dev/null || fail "the --max-memory server is still running after the load"
 
 # ---- SIGTERM stops it cleanly (exit 0) ----
 kill -TERM "${SERVERS[0]}"

@@ -1,233 +1,194 @@
 // SPDX-License-Identifier: Apache-2.0
-// msum serve's page: loads P and Q, asks POST /api/sum for the sum with details, draws the layers
-// (pan, zoom, hover), shows the statistics, exports the view as SVG and the result as JSON.
+// msum serve's page: loads or draws P and Q, asks POST /api/sum for the sum with details (twice,
+// side by side, when comparing), draws the layers (pan, zoom, hover), shows the statistics,
+// exports the view as SVG and the result as JSON.
 'use strict';
 
-const SVG_NS = 'http://www.w3.org/2000/svg';
 const $ = (id) => document.getElementById(id);
 
 const state = {
-  inputs: { p: null, q: null },  // {name, text}
-  resultText: '',                // the API's exact JSON, as received
-  view: { k: 1, tx: 0, ty: 0 },  // screen = (k x + tx, -k y + ty)
-  vertices: [],                  // {x, y, ex, ey, layer} for hover
-  bounds: null,
-  request: null,                 // AbortController of the running request
+  inputs: { p: null, q: null },  // {name, text, feature}
+  collections: { p: null, q: null },  // the features of a GeoJSON FeatureCollection input (names only)
+  resultText: '',                // the API's exact JSON (of view A), as received
+  requests: [],                  // AbortControllers of the running requests
 };
 
-// ---- Exact strings to doubles (for drawing only) ----
+const layerVisible = (name) => {
+  const box = document.querySelector('#layers input[data-layer="' + name + '"]');
+  return !box || box.checked;
+};
+const views = [
+  new View($('view'), 'world', $('hover'), layerVisible),
+  new View($('view-b'), 'world-b', $('hover-b'), layerVisible),
+];
+const editor = new Editor(views[0], (which, name, text) => setInput(which, name, text, 'drawing'), showEditorState);
 
-function digitsToNumber(n, d) {
-  if (n.length < 300 && d.length < 300) return Number(n) / Number(d);
-  const negative = n.startsWith('-');
-  if (negative) n = n.slice(1);
-  const keep = 17;
-  const shift = Math.max(n.length - keep, 0) - Math.max(d.length - keep, 0);
-  const v = (Number(n.slice(0, keep)) / Number(d.slice(0, keep))) * Math.pow(10, shift);
-  return negative ? -v : v;
+function comparing() { return $('compare').checked; }
+
+function applyLayers() {
+  for (const v of views) v.applyLayers();
 }
 
-function toNumber(exact) {
-  const slash = exact.indexOf('/');
-  return slash < 0 ? digitsToNumber(exact, '1') : digitsToNumber(exact.slice(0, slash), exact.slice(slash + 1));
+function fit() {
+  const boxes = views.map((v) => v.bounds).filter((b) => b);
+  const svg = views[0].svg;
+  const w = svg.clientWidth || 800, h = svg.clientHeight || 600;
+  if (!boxes.length) {
+    if (editor.active) {
+      const s = 10 * Math.pow(10, editor.exponent);
+      fitCamera({ x0: -s, y0: -s, x1: s, y1: s }, w, h);  // the origin in the middle
+    }
+    return;
+  }
+  fitCamera({
+    x0: Math.min(...boxes.map((b) => b.x0)), y0: Math.min(...boxes.map((b) => b.y0)),
+    x1: Math.max(...boxes.map((b) => b.x1)), y1: Math.max(...boxes.map((b) => b.y1)),
+  }, w, h);
+}
+
+// ---- Pan, zoom, hover, and the editor's clicks and drags ----
+
+function setupPointer(view) {
+  const svg = view.svg;
+  let press = null;  // {x, y, moved, panning}
+  const local = (e) => {
+    const r = svg.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
+  svg.addEventListener('mousedown', (e) => {
+    if (e.button !== 0) return;
+    const [sx, sy] = local(e);
+    const grabbed = view === views[0] && editor.grab(sx, sy);
+    press = { x: e.clientX, y: e.clientY, moved: false, panning: !grabbed };
+    if (!grabbed) svg.classList.add('panning');
+  });
+  window.addEventListener('mouseup', (e) => {
+    if (!press) return;
+    const [sx, sy] = local(e);
+    if (!press.panning) editor.drop();  // a vertex pressed: moved, or let go where it was
+    if (!press.moved && view === views[0] && editor.active) editor.click(sx, sy, e.shiftKey);
+    press = null;
+    svg.classList.remove('panning');
+  });
+  svg.addEventListener('mousemove', (e) => {
+    const [sx, sy] = local(e);
+    if (press) {
+      if (Math.abs(e.clientX - press.x) + Math.abs(e.clientY - press.y) > 3) press.moved = true;
+      if (!press.panning) {
+        editor.drag(sx, sy);
+      } else if (press.moved) {
+        camera.tx += e.clientX - press.x;
+        camera.ty += e.clientY - press.y;
+        press.x = e.clientX;
+        press.y = e.clientY;
+        cameraChanged();
+      }
+    }
+    view.hover(sx, sy);
+  });
+  svg.addEventListener('mouseleave', () => { view.hoverBox.textContent = ''; });
+  svg.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    const [sx, sy] = local(e);
+    const [wx, wy] = toWorld(sx, sy);
+    camera.k *= Math.exp(-e.deltaY * 0.0015);
+    camera.tx = sx - camera.k * wx;
+    camera.ty = sy + camera.k * wy;
+    cameraChanged();
+  }, { passive: false });
+  svg.addEventListener('dblclick', () => { if (!editor.active) fit(); });
 }
 
 // ---- Drawing ----
 
-const STYLE = {
-  'sum': { fill: '#f4a261', 'fill-opacity': '0.45', stroke: '#9a4a12', 'stroke-width': '1.5' },
-  'arrangement': { fill: 'none', stroke: '#777', 'stroke-width': '0.6', 'stroke-opacity': '0.8' },
-  'pieces-p': { fill: '#3a6fd8', 'fill-opacity': '0.08', stroke: '#3a6fd8', 'stroke-width': '0.8', 'stroke-dasharray': '4 2' },
-  'pieces-q': { fill: '#2a9d4a', 'fill-opacity': '0.08', stroke: '#2a9d4a', 'stroke-width': '0.8', 'stroke-dasharray': '4 2' },
-  'p': { fill: '#3a6fd8', 'fill-opacity': '0.25', stroke: '#1d3f8a', 'stroke-width': '1.5' },
-  'q': { fill: '#2a9d4a', 'fill-opacity': '0.25', stroke: '#17602c', 'stroke-width': '1.5' },
-  'tight': { fill: 'none', stroke: '#d00', 'stroke-width': '4', 'stroke-linecap': 'round' },
-};
-const LAYER_ORDER = ['sum', 'arrangement', 'pieces-p', 'pieces-q', 'p', 'q', 'tight'];
-
-function element(name, attributes) {
-  const e = document.createElementNS(SVG_NS, name);
-  for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
-  return e;
+function showEditorState() {
+  const active = editor.active;
+  $('editor-bar').hidden = !active;
+  $('editor-status').textContent = editor.status();
+  for (const which of ['p', 'q']) {
+    const button = $('draw-' + which);
+    button.textContent = editor.which === which ? 'done drawing' : editor.rings[which] ? 'edit drawing' : 'draw';
+  }
+  $('view-box').classList.toggle('drawing', active);
 }
 
-function ringPath(ring, layer) {
-  let d = '';
-  ring.forEach(([ex, ey], i) => {
-    const x = toNumber(ex), y = toNumber(ey);
-    state.vertices.push({ x, y, ex, ey, layer });
-    extend(x, y);
-    d += (i === 0 ? 'M' : 'L') + x + ' ' + y + ' ';
+function toggleDrawing(which) {
+  if (editor.which === which) {
+    editor.finish();
+    fit();
+    return;
+  }
+  if (editor.active) editor.finish();
+  editor.start(which);
+  if (!editor.ring.points.length && !views[0].bounds) fit();
+}
+
+function setupEditor() {
+  for (const which of ['p', 'q']) $('draw-' + which).addEventListener('click', () => toggleDrawing(which));
+  $('editor-close').addEventListener('click', () => editor.close());
+  $('editor-undo').addEventListener('click', () => editor.undo());
+  $('editor-clear').addEventListener('click', () => editor.clear());
+  $('editor-done').addEventListener('click', () => { editor.finish(); fit(); });
+  $('editor-grid').addEventListener('change', (e) => {
+    editor.exponent = Number(e.target.value);
+    editor.render();
   });
-  return d + 'Z ';
-}
-
-function extend(x, y) {
-  const b = state.bounds || (state.bounds = { x0: x, y0: y, x1: x, y1: y });
-  b.x0 = Math.min(b.x0, x); b.y0 = Math.min(b.y0, y);
-  b.x1 = Math.max(b.x1, x); b.y1 = Math.max(b.y1, y);
-}
-
-function pathElement(d, layer) {
-  return element('path', { d, 'fill-rule': 'evenodd', 'vector-effect': 'non-scaling-stroke', ...STYLE[layer] });
-}
-
-function drawPolygons(group, polygons, layer) {
-  for (const polygon of polygons) {
-    let d = ringPath(polygon.outer, layer);
-    for (const hole of polygon.holes) d += ringPath(hole, layer);
-    group.appendChild(pathElement(d, layer));
-  }
-}
-
-function drawRings(group, rings, layer) {
-  for (const ring of rings) group.appendChild(pathElement(ringPath(ring, layer), layer));
-}
-
-function drawSegments(group, segments, layer) {
-  let d = '';
-  for (const [[ax, ay], [bx, by]] of segments) {
-    const a = [toNumber(ax), toNumber(ay)], b = [toNumber(bx), toNumber(by)];
-    extend(a[0], a[1]); extend(b[0], b[1]);
-    d += 'M' + a[0] + ' ' + a[1] + ' L' + b[0] + ' ' + b[1] + ' ';
-  }
-  if (d) group.appendChild(pathElement(d, layer));
-}
-
-function drawTight(group, tight) {
-  drawSegments(group, tight.segments, 'tight');
-  let d = '';
-  for (const [ex, ey] of tight.points) {
-    const x = toNumber(ex), y = toNumber(ey);
-    state.vertices.push({ x, y, ex, ey, layer: 'tight point' });
-    d += 'M' + x + ' ' + y + ' l0 0 ';  // a zero-length segment with round caps: a dot
-  }
-  if (d) group.appendChild(pathElement(d, 'tight'));
-}
-
-function draw(result) {
-  const world = $('world');
-  world.replaceChildren();
-  state.vertices = [];
-  state.bounds = null;
-  const groups = {};
-  for (const layer of LAYER_ORDER) {
-    groups[layer] = element('g', { 'data-layer': layer });
-    world.appendChild(groups[layer]);
-  }
-  const details = result.details || {};
-  drawPolygons(groups['sum'], result.polygons, 'sum');
-  drawSegments(groups['arrangement'], details.arrangement_edges || [], 'arrangement');
-  drawRings(groups['pieces-p'], details.pieces_p || [], 'pieces-p');
-  drawRings(groups['pieces-q'], details.pieces_q || [], 'pieces-q');
-  drawPolygons(groups['p'], details.p || [], 'p');
-  drawPolygons(groups['q'], details.q || [], 'q');
-  if (result.tight) drawTight(groups['tight'], result.tight);
-  const counts = {
-    'sum': result.polygons.length, 'arrangement': (details.arrangement_edges || []).length,
-    'pieces-p': (details.pieces_p || []).length, 'pieces-q': (details.pieces_q || []).length,
-    'p': (details.p || []).length, 'q': (details.q || []).length,
-    'tight': result.tight ? result.tight.points.length + result.tight.segments.length : 0,
-  };
-  for (const span of document.querySelectorAll('#layers .count')) span.textContent = `(${counts[span.dataset.count]})`;
-  applyLayers();
-  fit();
-}
-
-function applyLayers() {
-  for (const box of document.querySelectorAll('#layers input[data-layer]')) {
-    const g = document.querySelector('#world g[data-layer="' + box.dataset.layer + '"]');
-    if (g) g.setAttribute('display', box.checked ? 'inline' : 'none');
-  }
-}
-
-function layerVisible(layer) {
-  const name = layer === 'tight point' ? 'tight' : layer;
-  const box = document.querySelector('#layers input[data-layer="' + name + '"]');
-  return !box || box.checked;
-}
-
-// ---- Pan, zoom, hover ----
-
-function applyView() {
-  const { k, tx, ty } = state.view;
-  $('world').setAttribute('transform', `matrix(${k} 0 0 ${-k} ${tx} ${ty})`);
-}
-
-function fit() {
-  const b = state.bounds;
-  const svg = $('view');
-  const w = svg.clientWidth || 800, h = svg.clientHeight || 600;
-  if (!b) return;
-  const bw = Math.max(b.x1 - b.x0, 1e-12), bh = Math.max(b.y1 - b.y0, 1e-12);
-  const k = 0.9 * Math.min(w / bw, h / bh);
-  state.view = { k, tx: w / 2 - k * (b.x0 + b.x1) / 2, ty: h / 2 + k * (b.y0 + b.y1) / 2 };
-  applyView();
-}
-
-function toWorld(sx, sy) {
-  const { k, tx, ty } = state.view;
-  return [(sx - tx) / k, (ty - sy) / k];
-}
-
-function setupView() {
-  const svg = $('view');
-  let drag = null;
-  svg.addEventListener('mousedown', (e) => {
-    drag = { x: e.clientX, y: e.clientY };
-    svg.classList.add('panning');
+  window.addEventListener('keydown', (e) => {
+    if (!editor.active || e.target.tagName === 'INPUT' || e.target.tagName === 'SELECT') return;
+    if (e.key === 'Enter') editor.close();
+    else if (e.key === 'Escape') editor.finish();
+    else if ((e.ctrlKey || e.metaKey) && e.key === 'z') { e.preventDefault(); editor.undo(); }
   });
-  window.addEventListener('mouseup', () => {
-    drag = null;
-    svg.classList.remove('panning');
-  });
-  svg.addEventListener('mousemove', (e) => {
-    if (drag) {
-      state.view.tx += e.clientX - drag.x;
-      state.view.ty += e.clientY - drag.y;
-      drag = { x: e.clientX, y: e.clientY };
-      applyView();
-    }
-    hover(e);
-  });
-  svg.addEventListener('mouseleave', () => { $('hover').textContent = ''; });
-  svg.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    const r = svg.getBoundingClientRect();
-    const sx = e.clientX - r.left, sy = e.clientY - r.top;
-    const [wx, wy] = toWorld(sx, sy);
-    const factor = Math.exp(-e.deltaY * 0.0015);
-    state.view.k *= factor;
-    state.view.tx = sx - state.view.k * wx;
-    state.view.ty = sy + state.view.k * wy;
-    applyView();
-  }, { passive: false });
-  svg.addEventListener('dblclick', fit);
-}
-
-// The nearest visible vertex within 8 pixels, told exactly; else the pointer, approximately.
-function hover(e) {
-  const r = $('view').getBoundingClientRect();
-  const sx = e.clientX - r.left, sy = e.clientY - r.top;
-  const { k, tx, ty } = state.view;
-  let best = null, bestDistance = 64;
-  for (const v of state.vertices) {
-    const dx = k * v.x + tx - sx, dy = -k * v.y + ty - sy;
-    const d = dx * dx + dy * dy;
-    if (d <= bestDistance && layerVisible(v.layer)) { best = v; bestDistance = d; }
-  }
-  if (best) {
-    $('hover').textContent = `${best.layer} vertex (${best.ex}, ${best.ey})`;
-  } else if (state.bounds) {
-    const [x, y] = toWorld(sx, sy);
-    $('hover').textContent = `(${x.toPrecision(6)}, ${y.toPrecision(6)})`;
-  }
 }
 
 // ---- Inputs ----
 
-function setInput(which, name, text) {
+// The features of a FeatureCollection text, for the selector (properties only; the geometry is
+// read exactly by the server); null when the text is not one.
+function featuresOf(name, text) {
+  if (!/\.(geo)?json$/i.test(name)) return null;
+  let root;
+  try {
+    root = JSON.parse(text);
+  } catch (e) {
+    return null;  // the server will say what is wrong
+  }
+  if (!root || root.type !== 'FeatureCollection' || !Array.isArray(root.features)) return null;
+  return root.features.map((f, i) => {
+    const props = (f && f.properties) || {};
+    const key = ['name', 'NAME', 'ADMIN', 'name_en', 'iso_a3', 'ISO_A3', 'id'].find((k) => typeof props[k] === 'string');
+    return key ? `${i}: ${props[key]}` : `${i}`;
+  });
+}
+
+function showFeatures(which) {
+  const features = state.collections[which];
+  const select = $('feature-' + which);
+  select.replaceChildren();
+  $('features-' + which).hidden = !features || features.length < 2;
+  if (!features) return;
+  features.forEach((label, i) => {
+    const option = document.createElement('option');
+    option.value = String(i);
+    option.textContent = label;
+    select.appendChild(option);
+  });
+}
+
+// source: 'file', 'example' or 'drawing' (the editor then keeps the ring; loading one ends that).
+function setInput(which, name, text, source) {
+  const drawn = source === 'drawing';
+  if (!drawn) {
+    if (editor.which === which) editor.finish();
+    editor.rings[which] = null;
+    showEditorState();
+  }
+  // the other sources of this input no longer show what P or Q is
+  if (source !== 'file') $('file-' + which).value = '';
+  if (source !== 'example') $('example-' + which).value = '';
   state.inputs[which] = { name, text };
+  state.collections[which] = drawn ? null : featuresOf(name, text);
+  showFeatures(which);
   $('name-' + which).textContent = name;
   $('error-' + which).textContent = '';
   if (state.inputs.p && state.inputs.q) run();
@@ -235,7 +196,7 @@ function setInput(which, name, text) {
 
 function setupInput(which) {
   const drop = $('drop-' + which);
-  const readFile = (file) => file.text().then((text) => setInput(which, file.name, text));
+  const readFile = (file) => file.text().then((text) => setInput(which, file.name, text, 'file'));
   $('file-' + which).addEventListener('change', (e) => {
     if (e.target.files.length) readFile(e.target.files[0]);
   });
@@ -250,8 +211,9 @@ function setupInput(which) {
     const name = e.target.value;
     if (!name) return;
     const response = await fetch('/assets/examples/' + encodeURIComponent(name));
-    setInput(which, name, await response.text());
+    setInput(which, name, await response.text(), 'example');
   });
+  $('feature-' + which).addEventListener('change', () => { if (state.inputs.p && state.inputs.q) run(); });
 }
 
 function fillSelect(id, names, first) {
@@ -270,25 +232,35 @@ async function loadChoices() {
     fetch('/api/options').then((r) => r.json()),
   ]);
   for (const which of ['p', 'q']) fillSelect('example-' + which, examples.examples, null);
-  fillSelect('method', options.methods.filter((m) => m !== 'auto'), 'auto');
-  fillSelect('decomposition-p', options.decompositions, '(default)');
-  fillSelect('decomposition-q', options.decompositions, '(default)');
-  fillSelect('union', options.unions, '(default)');
+  for (const suffix of ['', '-b']) {
+    fillSelect('method' + suffix, options.methods.filter((m) => m !== 'auto'), 'auto');
+    fillSelect('decomposition-p' + suffix, options.decompositions, '(default)');
+    fillSelect('decomposition-q' + suffix, options.decompositions, '(default)');
+    fillSelect('union' + suffix, options.unions, '(default)');
+  }
 }
 
 // ---- Running the sum ----
 
-function requestOptions() {
-  const options = { method: $('method').value, tight: $('tight').checked, details: true };
+// The options of view A (suffix '') or B ('-b').
+function requestOptions(suffix) {
+  const options = { method: $('method' + suffix).value, tight: $('tight').checked, details: true };
   for (const key of ['decomposition-p', 'decomposition-q', 'union'])
-    if ($(key).value) options[key] = $(key).value;
+    if ($(key + suffix).value) options[key] = $(key + suffix).value;
   return options;
 }
 
-function showError(body) {
+function requestInputs() {
+  return ['p', 'q'].map((which) => {
+    const input = { name: state.inputs[which].name, text: state.inputs[which].text };
+    if (state.collections[which]) input.feature = Number($('feature-' + which).value || 0);
+    return input;
+  });
+}
+
+function showError(body, where) {
   const message = body.error + (body.exit_code !== undefined ? ` (the CLI's exit status ${body.exit_code})` : '');
   const { p, q } = state.inputs;
-  let where = 'error-run';
   if (body.file && p && q && p.name !== q.name) {
     if (body.file === p.name) where = 'error-p';
     else if (body.file === q.name) where = 'error-q';
@@ -296,48 +268,64 @@ function showError(body) {
   $(where).textContent = message;
 }
 
+// One request; resolves to {ok, status, body, text, ms} (null when cancelled).
+async function postSum(options, controller) {
+  const started = performance.now();
+  const response = await fetch('/api/sum', {
+    method: 'POST',
+    headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ inputs: requestInputs(), options }),
+    signal: controller.signal,
+  });
+  const text = await response.text();
+  let body;
+  try {
+    body = JSON.parse(text);
+  } catch (e) {
+    body = { error: `the server answered ${response.status} with no JSON` };
+  }
+  return { ok: response.ok, body, text, ms: performance.now() - started };
+}
+
 async function run() {
   const { p, q } = state.inputs;
   if (!p || !q) {
-    $('error-run').textContent = 'load P and Q first';
+    $('error-run').textContent = 'load or draw P and Q first';
     return;
   }
-  if (state.request) state.request.abort();
-  const controller = new AbortController();
-  state.request = controller;
-  for (const id of ['error-p', 'error-q', 'error-run', 'notes']) $(id).textContent = '';
+  for (const r of state.requests) r.abort();
+  const controllers = (comparing() ? [0, 1] : [0]).map(() => new AbortController());
+  state.requests = controllers;
+  for (const id of ['error-p', 'error-q', 'error-run', 'error-b', 'notes']) $(id).textContent = '';
   $('busy').hidden = false;
   $('run').disabled = true;
-  const started = performance.now();
   try {
-    const response = await fetch('/api/sum', {
-      method: 'POST',
-      headers: { 'Content-Type': 'application/json' },
-      body: JSON.stringify({ inputs: [p, q], options: requestOptions() }),
-      signal: controller.signal,
+    const answers = await Promise.all(controllers.map((c, i) => postSum(requestOptions(i === 0 ? '' : '-b'), c)));
+    if (state.requests !== controllers) return;  // a newer run replaced this one
+    clearResult();
+    const [a, b] = answers;
+    if (!a.ok) showError(a.body, 'error-run');
+    if (b && !b.ok && (a.ok || b.body.error !== a.body.error)) showError(b.body, 'error-b');
+    if (!a.ok && (!b || !b.ok)) return;
+    const counts = views.map(() => null);
+    answers.forEach((answer, i) => {
+      if (answer.ok) counts[i] = views[i].draw(answer.body);
+      showCaption(i === 0 ? 'caption-a' : 'caption-b', answer);
     });
-    const text = await response.text();
-    let body;
-    try {
-      body = JSON.parse(text);
-    } catch (e) {
-      body = { error: `the server answered ${response.status} with no JSON` };
+    if (a.ok) {
+      state.resultText = a.text;
+      $('notes').textContent = ((a.body.details && a.body.details.notes) || []).map((n) => 'note: ' + n).join('\n');
+      showStats(a.body, a.ms);
+      $('export-svg').disabled = $('export-json').disabled = false;
     }
-    if (!response.ok) {
-      clearResult();
-      showError(body);
-      return;
-    }
-    state.resultText = text;
-    $('notes').textContent = ((body.details && body.details.notes) || []).map((n) => 'note: ' + n).join('\n');
-    showStats(body, performance.now() - started);
-    draw(body);
-    $('export-svg').disabled = $('export-json').disabled = false;
+    const shown = counts[0] || counts[1];
+    for (const span of document.querySelectorAll('#layers .count')) span.textContent = `(${shown[span.dataset.count]})`;
+    if (!editor.active) fit();
   } catch (e) {
     if (e.name !== 'AbortError') $('error-run').textContent = 'request failed: ' + e.message;
   } finally {
-    if (state.request === controller) {
-      state.request = null;
+    if (state.requests === controllers) {
+      state.requests = [];
       $('busy').hidden = true;
       $('run').disabled = false;
     }
@@ -346,28 +334,63 @@ async function run() {
 
 function clearResult() {
   state.resultText = '';
-  $('world').replaceChildren();
-  state.vertices = [];
-  state.bounds = null;
-  for (const td of document.querySelectorAll('#stats td, #layers .count')) td.textContent = '';
+  for (const v of views) v.clear();
+  for (const td of document.querySelectorAll('#stats td, #layers .count, .caption td')) td.textContent = '';
   $('export-svg').disabled = $('export-json').disabled = true;
+}
+
+const ms = (v) => (Math.round(v * 1000) / 1000).toString();
+
+function methodText(s) {
+  const decompositions = s.decomposition_p_run ? ` (${s.decomposition_p_run} / ${s.decomposition_q_run})` : '';
+  return `${s.method_run}${decompositions}, ${s.path} path`;
 }
 
 function showStats(result, requestMs) {
   const s = result.stats;
-  const ms = (v) => (Math.round(v * 1000) / 1000).toString();
   $('stat-area').textContent = result.area;
   $('stat-area-approx').textContent = String(Number(toNumber(result.area).toPrecision(12)));
   $('stat-vertices').textContent = s.output_vertices;
   $('stat-polygons').textContent = `${result.polygons.length} / ${s.holes}`;
-  const decompositions = s.decomposition_p_run ? ` (${s.decomposition_p_run} / ${s.decomposition_q_run})` : '';
-  $('stat-method').textContent = `${s.method_run}${decompositions}, ${s.path} path`;
+  $('stat-method').textContent = methodText(s);
   $('stat-pieces').textContent = `${s.pieces_p} / ${s.pieces_q}`;
   $('stat-convex-sums').textContent = s.convex_sums;
   $('stat-arrangement').textContent = `${s.arrangement_vertices} / ${s.arrangement_edges} / ${s.arrangement_faces}`;
   $('stat-tight').textContent = result.tight ? `${result.tight.points.length} / ${result.tight.segments.length}` : 'not asked';
   $('stat-times').textContent = [s.ms_decompose, s.ms_convex_sums, s.ms_union, s.ms_tight].map(ms).join(' / ');
   $('stat-request').textContent = ms(requestMs);
+}
+
+// The summary over view A or B while comparing: what ran and what it built.
+function showCaption(id, answer) {
+  const cells = {};
+  for (const td of document.querySelectorAll(`#${id} td[data-stat]`)) cells[td.dataset.stat] = td;
+  if (!answer.ok) {
+    cells.method.textContent = 'error: see the panel';
+    return;
+  }
+  const s = answer.body.stats;
+  cells.method.textContent = methodText(s);
+  cells.pieces.textContent = `${s.pieces_p} / ${s.pieces_q}`;
+  cells['convex-sums'].textContent = s.convex_sums;
+  cells.arrangement.textContent = `${s.arrangement_vertices} / ${s.arrangement_edges} / ${s.arrangement_faces}`;
+  cells.area.textContent = answer.body.area;
+  cells.times.textContent = [s.ms_decompose, s.ms_convex_sums, s.ms_union].map(ms).join(' / ');
+  cells.request.textContent = ms(answer.ms);
+}
+
+function setCompare() {
+  const on = comparing();
+  $('view-box').classList.toggle('split', on);
+  $('pane-b').hidden = !on;
+  $('compare-options').hidden = !on;
+  for (const id of ['caption-a', 'caption-b']) $(id).hidden = !on;
+  views[1].clear();
+  // the panes changed size: keep the picture in the left one
+  requestAnimationFrame(() => {
+    if (state.inputs.p && state.inputs.q) run();
+    else fit();
+  });
 }
 
 // ---- Export ----
@@ -389,19 +412,24 @@ function exportSvg() {
   copy.setAttribute('xmlns', SVG_NS);
   copy.setAttribute('width', svg.clientWidth);
   copy.setAttribute('height', svg.clientHeight);
-  copy.insertBefore(element('rect', { width: '100%', height: '100%', fill: '#fff' }), copy.firstChild);
+  copy.insertBefore(svgElement('rect', { width: '100%', height: '100%', fill: '#fff' }), copy.firstChild);
   download('msum-view.svg', 'image/svg+xml', new XMLSerializer().serializeToString(copy));
 }
 
 // ---- Start ----
 
 function main() {
-  setupView();
+  for (const v of views) setupPointer(v);
   setupInput('p');
   setupInput('q');
+  setupEditor();
   $('run').addEventListener('click', run);
-  for (const id of ['method', 'decomposition-p', 'decomposition-q', 'union', 'tight'])
-    $(id).addEventListener('change', () => { if (state.inputs.p && state.inputs.q) run(); });
+  const rerun = () => { if (state.inputs.p && state.inputs.q) run(); };
+  for (const suffix of ['', '-b'])
+    for (const id of ['method', 'decomposition-p', 'decomposition-q', 'union'])
+      $(id + suffix).addEventListener('change', rerun);
+  $('tight').addEventListener('change', rerun);
+  $('compare').addEventListener('change', setCompare);
   for (const box of document.querySelectorAll('#layers input')) box.addEventListener('change', applyLayers);
   $('export-svg').addEventListener('click', exportSvg);
   $('export-json').addEventListener('click', () => download('msum-sum.json', 'application/json', state.resultText));

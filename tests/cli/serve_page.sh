@@ -26,6 +26,6 @@ AREA=$(sed -n 's/^  "area": "\(.*\)",$/\1/p' "$TMP/cli.json")
 VERTICES=$(sed -n 's/^    "output_vertices": \([0-9]*\),$/\1/p' "$TMP/cli.json")
 SHOT=$(cd "$(dirname "$MSUM")" && pwd)/serve_page.png
 "$PY" "$(dirname "$0")/serve_page.py" "$URL" "$AREA" "$VERTICES" "$(cd "$DATA/bad" && pwd)/self-intersection-bowtie.dat" \
-  "$SHOT" || fail "the page in Chromium (see above)"
-[ -s "$SHOT" ] && echo "screenshot: $SHOT"
+  "$SHOT" "$MSUM" "$(cd "$EXAMPLES" && pwd)" "$TMP" || fail "the page in Chromium (see above)"
+[ -s "$SHOT" ] && echo "screenshots: $SHOT, ${SHOT%.png}_compare.png, ${SHOT%.png}_drawn.png"
 finish

@@ -318,8 +318,11 @@ async function run() {
       showStats(a.body, a.ms);
       $('export-svg').disabled = $('export-json').disabled = false;
     }
-    const shown = counts[0] || counts[1];
-    for (const span of document.querySelectorAll('#layers .count')) span.textContent = `(${shown[span.dataset.count]})`;
+    // "(n)", or "(left / right)" while comparing ("-" for a view whose request failed)
+    for (const span of document.querySelectorAll('#layers .count')) {
+      const key = span.dataset.count;
+      span.textContent = '(' + counts.slice(0, answers.length).map((c) => (c ? c[key] : '-')).join(' / ') + ')';
+    }
     if (!editor.active) fit();
   } catch (e) {
     if (e.name !== 'AbortError') $('error-run').textContent = 'request failed: ' + e.message;

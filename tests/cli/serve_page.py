@@ -121,6 +121,11 @@ try:
     check(driver.find_element(By.ID, "view-b").is_displayed(), "the right view is shown")
     check(len(driver.find_elements(By.CSS_SELECTOR, "#world-b g[data-layer='arrangement'] path")) > 0,
           "the right view draws its arrangement")
+    driver.find_element(By.CSS_SELECTOR, "#layers input[data-layer='pieces-p']").click()
+    shown_count = driver.find_element(By.CSS_SELECTOR, "#layers .count[data-count='pieces-p']").text
+    check(shown_count == f"({left['pieces_p']} / {right['pieces_p']})", f"the layer count gives both views: {shown_count}")
+    shown_pieces = driver.find_elements(By.CSS_SELECTOR, "#world-b g[data-layer='pieces-p'][display='inline'] path")
+    check(len(shown_pieces) == right["pieces_p"], f"the right view draws P's {right['pieces_p']} pieces: {len(shown_pieces)}")
     driver.save_screenshot(screenshot.replace(".png", "_compare.png"))
     driver.find_element(By.ID, "compare").click()
     wait.until(lambda d: not d.find_element(By.ID, "view-b").is_displayed())

@@ -135,8 +135,9 @@ function setupEditor() {
   });
   window.addEventListener('keydown', (e) => {
     if (!editor.active || e.target.tagName === 'INPUT' || e.target.tagName === 'SELECT') return;
-    if (e.key === 'Enter') editor.close();
-    else if (e.key === 'Escape') editor.finish();
+    // preventDefault: Enter must not also press the focused button ("draw" toggles the editor)
+    if (e.key === 'Enter') { e.preventDefault(); editor.close(); }
+    else if (e.key === 'Escape') { e.preventDefault(); editor.finish(); fit(); }
     else if ((e.ctrlKey || e.metaKey) && e.key === 'z') { e.preventDefault(); editor.undo(); }
   });
 }

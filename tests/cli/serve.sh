@@ -232,6 +232,10 @@ expect_err 'shapes.geojson: no feature has name=circle' "--feature name=circle"
 request "$TMP/req.json" "$SHAPES" "$Q" -- '{"feature": 1.5}'
 post "${U}api/sum" "$TMP/req.json"
 expect_status 400 "a feature that is neither an index nor a string"
+sed 's/{"name": "shapes.geojson", /{"name": "shapes.geojson", "features": 1, /' "$TMP/req.json" >"$TMP/req2.json"
+post "${U}api/sum" "$TMP/req2.json"
+expect_status 400 "an unknown input key"
+grep -q 'unknown input key \\"features\\"' "$TMP/answer" || fail "400 names the input key: $(cat "$TMP/answer")"
 
 # ---- 503: the per-request memory limit (--max-memory 2 counts each request's own heap) ----
 request "$TMP/heavy.json" "$CGAL/star_100_1.dat" "$CGAL/star_100_2.dat" -- '{"method": "decomposition"}'

@@ -135,6 +135,13 @@ int run_serve(const ServeArgs& args) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   httplib::Server server;
+  // httplib's default sets SO_REUSEPORT, with which a second msum serve on the same port binds
+  // too and the kernel splits the connections between the two; SO_REUSEADDR alone refuses a port
+  // in use (and still allows a restart while old connections are in TIME_WAIT).
+  server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   if (args.threads > 0) server.new_task_queue = [n = args.threads] { return new httplib::ThreadPool(n); };
   server.set_payload_max_length(args.max_body);
   ApiLimits limits;

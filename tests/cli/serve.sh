@@ -295,6 +295,13 @@ expect_status 200 "a small sum under --max-memory after the load"
 same_json_but_times "$TMP/cli.json" "a small sum under --max-memory after the load"
 kill -0 "${SERVERS[2]}" 2>/dev/null || fail "the --max-memory server is still running after the load"
 
+# ---- A port in use is refused (exit 2), not shared with the server listening there ----
+PORT=$(printf '%s' "$U" | sed 's|.*:\([0-9]*\)/$|\1|')
+timeout 10 "$MSUM" serve --port "$PORT" --quiet >"$TMP/second.out" 2>"$TMP/second.err"
+rc=$?
+[ "$rc" -eq 2 ] || fail "a second msum serve on port $PORT exits 2, not $rc: $(cat "$TMP/second.out" "$TMP/second.err")"
+grep -q "cannot listen on 127.0.0.1:$PORT" "$TMP/second.err" || fail "the second server says why: $(cat "$TMP/second.err")"
+
 # ---- SIGTERM stops it cleanly (exit 0) ----
 kill -TERM "${SERVERS[0]}"
 wait "${SERVERS[0]}"

@@ -259,14 +259,15 @@ function requestInputs() {
   });
 }
 
-function showError(body, where) {
-  const message = body.error + (body.exit_code !== undefined ? ` (the CLI's exit status ${body.exit_code})` : '');
+// prefix: which view's request failed, while comparing ('' otherwise).
+function showError(body, where, prefix) {
+  const message = prefix + body.error + (body.exit_code !== undefined ? ` (the CLI's exit status ${body.exit_code})` : '');
   const { p, q } = state.inputs;
   if (body.file && p && q && p.name !== q.name) {
     if (body.file === p.name) where = 'error-p';
     else if (body.file === q.name) where = 'error-q';
   }
-  $(where).textContent = message;
+  $(where).textContent = ($(where).textContent ? $(where).textContent + '\n' : '') + message;
 }
 
 // One request; resolves to {ok, status, body, text, ms} (null when cancelled).
@@ -305,8 +306,9 @@ async function run() {
     if (state.requests !== controllers) return;  // a newer run replaced this one
     clearResult();
     const [a, b] = answers;
-    if (!a.ok) showError(a.body, 'error-run');
-    if (b && !b.ok && (a.ok || b.body.error !== a.body.error)) showError(b.body, 'error-b');
+    // an error both views share is shown once; one of the right view's alone says so
+    if (!a.ok) showError(a.body, 'error-run', b && (b.ok || b.body.error !== a.body.error) ? 'left view: ' : '');
+    if (b && !b.ok && (a.ok || b.body.error !== a.body.error)) showError(b.body, 'error-b', 'right view: ');
     if (!a.ok && (!b || !b.ok)) return;
     const counts = views.map(() => null);
     answers.forEach((answer, i) => {
@@ -413,6 +415,7 @@ function download(name, type, text) {
 function exportSvg() {
   const svg = $('view');
   const copy = svg.cloneNode(true);
+  for (const g of copy.querySelectorAll('.overlay')) g.remove();  // the editor's grid and handles
   copy.setAttribute('xmlns', SVG_NS);
   copy.setAttribute('width', svg.clientWidth);
   copy.setAttribute('height', svg.clientHeight);

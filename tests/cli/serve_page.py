@@ -127,6 +127,13 @@ try:
     shown_pieces = driver.find_elements(By.CSS_SELECTOR, "#world-b g[data-layer='pieces-p'][display='inline'] path")
     check(len(shown_pieces) == right["pieces_p"], f"the right view draws P's {right['pieces_p']} pieces: {len(shown_pieces)}")
     driver.save_screenshot(screenshot.replace(".png", "_compare.png"))
+    # The right view's own error is shown as the right view's; the left view stays.
+    Select(driver.find_element(By.ID, "decomposition-p-b")).select_by_value("none")
+    wait.until(lambda d: idle(d) and d.find_element(By.ID, "error-p").text != "")
+    error = text_of("error-p")
+    check(error.startswith("right view: fig5.dat: polygon 0: decomposition 'none' takes only convex polygons"),
+          f"the right view's error is beside P and says whose: {error!r}")
+    check(text_of("stat-area") == area, f"the left view's result stays: area {text_of('stat-area')}")
     driver.find_element(By.ID, "compare").click()
     wait.until(lambda d: not d.find_element(By.ID, "view-b").is_displayed())
 

@@ -51,7 +51,10 @@ TEST(ReadGeoJson, FeatureCollectionTakesTheAskedFeature) {
   ASSERT_TRUE(second.ok());
   ParseOptions o;
   o.feature = 1;
-  // parse_polygon_text has no options: write the file to disk to use ParseOptions.
+  Result<ParsedInput> from_text = parse_polygon_text(text, ".json", "two.json", o);
+  ASSERT_TRUE(from_text.ok()) << from_text.error().describe();
+  EXPECT_EQ(from_text.value().polygons[0][0][0], RatPoint(Point{5, 5}));
+  // The same options from a file.
   std::string path = testing::TempDir() + "/two-features.geojson";
   {
     FILE* f = std::fopen(path.c_str(), "w");

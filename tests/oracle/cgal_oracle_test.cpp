@@ -213,7 +213,6 @@ TEST_P(CgalOracle, MsumEqualsCgalExactly) {
   std::cout << "[oracle] " << spec.name << ": " << pair.detail << "\n[oracle]   " << ref.notes << " ("
             << ms_since(t0) << " ms in all); reference " << ref.name << ", area " << short_text(area(ref.region))
             << "\n";
-  const bool holes = any_holes(pair.p) || any_holes(pair.q);
   std::optional<std::vector<RatPolygonWithHoles>> first_output;
   std::string first_name;
   const std::size_t triangulated_sums =

@@ -31,7 +31,9 @@ void check_paths_agree(const std::vector<CasePair>& pairs, bool tight) {
     ASSERT_TRUE(exact.ok()) << exact.error().describe();
     EXPECT_EQ(exact.value().stats.path, SumPath::Rational);
     expect_same(exact.value().polygons, grid.value().polygons, "rational path", "grid path");
-    if (tight) EXPECT_EQ(exact.value().tight, grid.value().tight);
+    if (tight) {
+      EXPECT_EQ(exact.value().tight, grid.value().tight);
+    }
   }
 }
 

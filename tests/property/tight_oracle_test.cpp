@@ -113,8 +113,12 @@ TEST(PropertyTightOracle, TightPointsTouchAndOtherInteriorPointsOverlap) {
         }
         EXPECT_EQ(r.tight, *tight) << to_string(m);
       }
-      if (c.points != kAny) EXPECT_EQ(tight->points.size(), c.points);
-      if (c.segments != kAny) EXPECT_EQ(tight->segments.size(), c.segments);
+      if (c.points != kAny) {
+        EXPECT_EQ(tight->points.size(), c.points);
+      }
+      if (c.segments != kAny) {
+        EXPECT_EQ(tight->segments.size(), c.segments);
+      }
       if (!unsheared) {
         unsheared = tight;
       } else {

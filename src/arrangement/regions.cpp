@@ -23,16 +23,29 @@ std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
   return x;
 }
 
-// Counter-clockwise test of a simple ring without straight vertices: the turn at its smallest vertex.
-bool counter_clockwise(const RatRing& ring) {
-  std::size_t m = 0;
-  for (std::size_t i = 1; i < ring.size(); ++i) {
-    if (compare_xy(ring[i], ring[m]) == Sign::Negative) m = i;
-  }
-  const std::size_t n = ring.size();
-  const Sign s = orientation(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]);
+// A ring as vertex indices: the vertices are in lexicographic order, so comparing indices
+// compares points, and the smallest index is the lexicographically smallest vertex.
+using IndexRing = std::vector<std::uint32_t>;
+
+// Counter-clockwise test of a simple ring without straight vertices: the turn at its smallest
+// vertex, which the ring starts at.
+bool counter_clockwise(const IndexRing& ring, const std::vector<RatPoint>& vertices) {
+  const Sign s = orientation(vertices[ring.back()], vertices[ring[0]], vertices[ring[1]]);
   MSUM_CHECK(s != Sign::Zero);
   return s == Sign::Positive;
+}
+
+struct IndexPolygon {
+  IndexRing outer;
+  std::vector<IndexRing> holes;
+  bool operator<(const IndexPolygon& o) const { return outer != o.outer ? outer < o.outer : holes < o.holes; }
+};
+
+RatRing points_of(const IndexRing& ring, const std::vector<RatPoint>& vertices) {
+  RatRing out;
+  out.reserve(ring.size());
+  for (std::uint32_t v : ring) out.push_back(vertices[v]);
+  return out;
 }
 
 }  // namespace
@@ -55,21 +68,33 @@ std::vector<RatPolygonWithHoles> PlanarMap::region_polygons(const std::vector<ch
     const std::uint32_t f = halfedges_[2 * e].face, g = halfedges_[2 * e + 1].face;
     if (in[f] && in[g]) parent[find(parent, f)] = find(parent, g);
   }
-  std::vector<RatPolygonWithHoles> polygons;
+  // Boundary rings as vertex indices, in canonical form directly (DESIGN.md, "Exactness
+  // contract"): the walk keeps the region on its left, so outer rings run counter-clockwise and
+  // holes clockwise; straight vertices are dropped (one pass suffices: a boundary never folds
+  // back, so dropping a vertex leaves its neighbours' turns as they were), and each ring starts at
+  // its smallest vertex. Rings and polygons sort by index sequences, which is the order of their
+  // point sequences, so no point is compared or copied before the result is built.
+  std::vector<IndexPolygon> polygons;
   std::unordered_map<std::uint32_t, std::size_t> polygon_of_part;
-  std::vector<std::pair<std::uint32_t, RatRing>> holes;
+  std::vector<std::pair<std::uint32_t, IndexRing>> holes;
+  IndexRing walk;
   for (const std::vector<std::uint32_t>& cycle : boundary_halfedge_cycles(in)) {
-    RatRing ring;
-    ring.reserve(cycle.size());
-    for (std::uint32_t h : cycle) ring.push_back(vertices_[halfedges_[h].origin]);
-    // The map keeps vertices where a boundary goes straight on; a boundary ring is never straight
-    // everywhere and never folds back (its edges are distinct).
-    ring = without_straight_vertices(ring);
+    walk.clear();
+    for (std::uint32_t h : cycle) walk.push_back(halfedges_[h].origin);
+    const std::size_t n = walk.size();
+    IndexRing ring;
+    ring.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const RatPoint& u = vertices_[walk[(i + n - 1) % n]];
+      const RatPoint& w = vertices_[walk[(i + 1) % n]];
+      if (orientation(u, vertices_[walk[i]], w) != Sign::Zero) ring.push_back(walk[i]);
+    }
     MSUM_CHECK(ring.size() >= 3);
+    std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end()), ring.end());
     const std::uint32_t part = find(parent, halfedges_[cycle.front()].face);
-    if (counter_clockwise(ring)) {
+    if (counter_clockwise(ring, vertices_)) {
       MSUM_CHECK(polygon_of_part.emplace(part, polygons.size()).second);
-      polygons.push_back(RatPolygonWithHoles{std::move(ring), {}});
+      polygons.push_back(IndexPolygon{std::move(ring), {}});
     } else {
       holes.emplace_back(part, std::move(ring));
     }
@@ -79,8 +104,17 @@ std::vector<RatPolygonWithHoles> PlanarMap::region_polygons(const std::vector<ch
     MSUM_CHECK(it != polygon_of_part.end());
     polygons[it->second].holes.push_back(std::move(ring));
   }
-  canonicalize(polygons);
-  return polygons;
+  for (IndexPolygon& p : polygons) std::sort(p.holes.begin(), p.holes.end());
+  std::sort(polygons.begin(), polygons.end());
+  std::vector<RatPolygonWithHoles> out;
+  out.reserve(polygons.size());
+  for (const IndexPolygon& p : polygons) {
+    RatPolygonWithHoles polygon{points_of(p.outer, vertices_), {}};
+    polygon.holes.reserve(p.holes.size());
+    for (const IndexRing& h : p.holes) polygon.holes.push_back(points_of(h, vertices_));
+    out.push_back(std::move(polygon));
+  }
+  return out;
 }
 
 PointsAndSegments PlanarMap::points_and_segments(const std::vector<char>& edge_in, const std::vector<char>& vertex_in) const {

@@ -22,6 +22,10 @@ bool fits_small(const mpq_class& v) {
 
 // z = v, written straight into an existing GMP integer.
 void set_int128(mpz_ptr z, Int128 v) {
+  if (v >= INT64_MIN && v <= INT64_MAX) {  // one limb: no import
+    mpz_set_si(z, static_cast<long>(v));
+    return;
+  }
   const UInt128 m = v < 0 ? -static_cast<UInt128>(v) : static_cast<UInt128>(v);
   const std::uint64_t words[2] = {static_cast<std::uint64_t>(m), static_cast<std::uint64_t>(m >> 64)};
   mpz_import(z, 2, -1, sizeof(std::uint64_t), 0, 0, words);
@@ -45,10 +49,33 @@ UInt128 gcd128(UInt128 a, UInt128 b) {
   return a << shift;
 }
 
-// num / den in lowest terms (den > 0), reduced in __int128 before it reaches GMP.
+// Binary gcd of two non-zero 64-bit magnitudes.
+std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
+  const int shift = __builtin_ctzll(a | b);
+  a >>= __builtin_ctzll(a);
+  do {
+    b >>= __builtin_ctzll(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+  } while (b != 0);
+  return a << shift;
+}
+
+static_assert(sizeof(long) == 8, "mpz_set_si takes the 64-bit halves below");
+
+// num / den in lowest terms (den > 0), reduced in __int128 (in 64 bits when both fit: no
+// 128-bit division) before it reaches GMP.
 void set_reduced(mpq_class& q, Int128 num, Int128 den) {
+  const UInt128 magnitude = num < 0 ? -static_cast<UInt128>(num) : static_cast<UInt128>(num);
   if (num == 0) {
     den = 1;
+  } else if ((magnitude >> 63) == 0 && (static_cast<UInt128>(den) >> 63) == 0) {
+    const auto m = static_cast<std::uint64_t>(magnitude), d = static_cast<std::uint64_t>(den);
+    const std::uint64_t g = gcd64(m, d);
+    const auto reduced = static_cast<long>(m / g);
+    mpz_set_si(mpq_numref(q.get_mpq_t()), num < 0 ? -reduced : reduced);
+    mpz_set_ui(mpq_denref(q.get_mpq_t()), d / g);
+    return;
   } else {
     const auto g = static_cast<Int128>(gcd128(num < 0 ? -static_cast<UInt128>(num) : static_cast<UInt128>(num),
                                               static_cast<UInt128>(den)));

@@ -52,6 +52,24 @@ std::optional<Error> decompose_both(const PolygonSet& p, const PolygonSet& q, co
   return std::nullopt;
 }
 
+// The same polygon set, ring for ring (the same file given twice, or a set summed with itself).
+bool same_set(const PolygonSet& a, const PolygonSet& b) {
+  if (&a == &b) return true;
+  if (a.polygons().size() != b.polygons().size()) return false;
+  for (std::size_t k = 0; k < a.polygons().size(); ++k) {
+    const PolygonWithHoles &x = a.polygons()[k], &y = b.polygons()[k];
+    if (x.outer().vertices() != y.outer().vertices() || x.holes().size() != y.holes().size()) return false;
+    for (std::size_t h = 0; h < x.holes().size(); ++h) {
+      if (x.holes()[h].vertices() != y.holes()[h].vertices()) return false;
+    }
+  }
+  return true;
+}
+
+bool same_decomposition(const DecompositionOptions& a, const DecompositionOptions& b) {
+  return a.method == b.method && a.method != DecompositionMethod::Mixed && a.direction == b.direction;
+}
+
 }  // namespace
 
 Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const SumOptions& options) {
@@ -102,14 +120,24 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   } else {
     stats.decomposition_p_run = run.decomposition_p.method;
     stats.decomposition_q_run = run.decomposition_q.method;
+    // P + P (the same set, decomposed the same way): one decomposition, and each unordered pair
+    // of pieces summed once.
+    const bool self = same_decomposition(run.decomposition_p, run.decomposition_q) && same_set(p_filled, q_filled);
     Result<Decomposition> dp = Decomposition{}, dq = Decomposition{};
-    if (std::optional<Error> e = decompose_both(p_filled, q_filled, run, dp, dq)) return *e;
+    if (self) {
+      const Stage stage("decomposing P (Q is the same set)");
+      dp = decompose(p_filled, run.decomposition_p);
+      if (!dp) return naming(dp.error(), "P");
+      dq = dp;
+    } else if (std::optional<Error> e = decompose_both(p_filled, q_filled, run, dp, dq)) {
+      return *e;
+    }
     stats.ms_decompose = detail::ms_since(t0);
     pp = std::move(dp.value().pieces);
     pq = std::move(dq.value().pieces);
     stats.pieces_p = pp.size();
     stats.pieces_q = pq.size();
-    sums = detail::all_convex_sums(pp, pq, &stats);
+    sums = self ? detail::self_convex_sums(pp, &stats) : detail::all_convex_sums(pp, pq, &stats);
     detail::unite_sums(sums, run, result);
   }
 

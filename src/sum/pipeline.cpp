@@ -25,6 +25,25 @@ std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, con
   return sums;
 }
 
+std::vector<ConvexPiece> self_convex_sums(const std::vector<ConvexPiece>& pieces, SumStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = pieces.size();
+  std::vector<ConvexPiece> sums;
+  sums.reserve(n * (n + 1) / 2);
+  Stage stage("summing convex pairs (P with itself)", "pair");
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i; j < n; ++j) {
+      stage.at(sums.size() + 1, n * (n + 1) / 2);
+      sums.push_back(convex_sum(pieces[i], pieces[j]));
+    }
+  }
+  if (stats) {
+    stats->convex_sums = sums.size();
+    stats->ms_convex_sums = ms_since(t0);
+  }
+  return sums;
+}
+
 void unite_sums(const std::vector<ConvexPiece>& sums, const SumOptions& options, SumResult& result) {
   const auto t0 = std::chrono::steady_clock::now();
   SumStats& stats = result.stats;

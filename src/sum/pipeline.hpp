@@ -52,6 +52,9 @@ AutoChoice choose_method(const PolygonSet& p, const PolygonSet& q);
 /// it). Fills convex_sums and ms_convex_sums.
 std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq,
                                          SumStats* stats = nullptr);
+/// A polygon summed with itself (the same pieces on both sides): P_i + P_j = P_j + P_i, so only
+/// the pairs i <= j, n (n + 1) / 2 sums instead of n^2, with the same union.
+std::vector<ConvexPiece> self_convex_sums(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr);
 
 /// The union of the sums by options.union_method into result.polygons (and the arrangement's
 /// edges with keep_details); fills ms_union and the union's sizes.

@@ -60,15 +60,16 @@ ConvolutionMap convolution_map(const PolygonSet& p, const PolygonSet& q, const s
   return out;
 }
 
-// int P + Q is the union of the open sums of convex pieces of P and Q (any decomposition: slab
-// takes holes), so those sums decide the candidates that the map offers.
+// int P + Q is the union of the open sums of convex pieces of P and Q (any decomposition that
+// takes holes; Hertel-Mehlhorn adds no Steiner points, so its pieces and their sums keep small
+// integer vertices), so those sums decide the candidates that the map offers.
 TightSet tight_of(const ConvolutionMap& cm, const PolygonSet& p, const PolygonSet& q,
                   const std::vector<ConvexPiece>* sums, bool full) {
   if (sums) return tight_set_of_map(cm.map, cm.in, *sums, /*both_ways_only=*/!full);
-  DecompositionOptions slab;
-  slab.method = DecompositionMethod::Slab;
-  const Decomposition dp = decompose(p, slab).take(), dq = decompose(q, slab).take();
-  return tight_set_of_map(cm.map, cm.in, all_convex_sums(dp.pieces, dq.pieces), /*both_ways_only=*/!full);
+  DecompositionOptions pieces;
+  pieces.method = DecompositionMethod::HertelMehlhorn;
+  const Decomposition dp = decompose(p, pieces).take(), dq = decompose(q, pieces).take();
+  return tight_set_of_map(cm.map, cm.in, dp.pieces, dq.pieces, /*both_ways_only=*/!full);
 }
 
 }  // namespace

@@ -35,6 +35,10 @@ TightSet tight_set_by_convolution(const PolygonSet& p, const PolygonSet& q, cons
 /// be tight (true for the reduced convolution, docs/design/convolution.md).
 TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& sums,
                           bool both_ways_only);
+/// The same, with int P + Q given by convex decompositions of the unfilled inputs, whose pair
+/// sums are made only near the points tested (for the reduced convolution, which makes no sums).
+TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& pieces_p,
+                          const std::vector<ConvexPiece>& pieces_q, bool both_ways_only);
 
 /// What `auto` runs on a grid pair (src/sum/auto_method.cpp): one convex sum for two convex
 /// polygons; otherwise reduced convolution, or the small-side angle-bisector decomposition where

@@ -12,6 +12,8 @@
 // the arrangement: that is where tight segments live.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include "msum/arrangement.hpp"
 #include "msum/kernel_metrics.hpp"
@@ -79,34 +81,163 @@ class PieceGrid {
   std::vector<std::vector<std::size_t>> cells_;
 };
 
+// The open sums int(P_i + Q_j) of two decompositions, made only where a query needs them: a
+// point z can lie in P_i + Q_j only if z - box(P_i) meets box(Q_j), so each query visits the
+// pieces of P and, through a grid over Q's piece boxes, only the pieces of Q near z - P_i; each
+// sum is made once, when first needed (most queried points lie in the first sum tried, as the
+// largest pieces go first). For the reduced convolution's map, whose candidates are few next to
+// the |P| |Q| sums that PieceGrid would need.
+class PairSums {
+ public:
+  PairSums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq) : pp_(pp), pq_(pq) {
+    for (const ConvexPiece& p : pp) bp_.push_back(detail::box_of(p));
+    for (const ConvexPiece& q : pq) {
+      bq_.push_back(detail::box_of(q));
+      all_q_.add(q);
+    }
+    all_q_ = all_q_.widened();
+    order_p_.resize(pp.size());
+    for (std::size_t i = 0; i < pp.size(); ++i) order_p_[i] = i;
+    auto area = [](const detail::Box& b) { return (b.xhi - b.xlo) * (b.yhi - b.ylo); };
+    std::sort(order_p_.begin(), order_p_.end(), [&](std::size_t a, std::size_t b) { return area(bp_[a]) > area(bp_[b]); });
+    n_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(pq.size()))));
+    cells_.resize(n_ * n_);
+    for (std::size_t j = 0; j < pq.size(); ++j) {
+      const auto [x0, y0] = cell(bq_[j].xlo, bq_[j].ylo);
+      const auto [x1, y1] = cell(bq_[j].xhi, bq_[j].yhi);
+      for (std::size_t x = x0; x <= x1; ++x)
+        for (std::size_t y = y0; y <= y1; ++y) cells_[x * n_ + y].push_back(j);
+    }
+    for (std::vector<std::size_t>& c : cells_) {
+      std::sort(c.begin(), c.end(), [&](std::size_t a, std::size_t b) { return area(bq_[a]) > area(bq_[b]); });
+    }
+    seen_.assign(pq.size(), SIZE_MAX);
+  }
+
+  /// True when z lies strictly inside some P_i + Q_j.
+  bool inside_some_sum(const RatPoint& z) {
+    const double x = z.fx(), y = z.fy();
+    for (std::size_t i : order_p_) {
+      const detail::Box& b = bp_[i];
+      const detail::Box near = detail::Box{x - b.xhi, x - b.xlo, y - b.yhi, y - b.ylo}.widened();
+      if (near.disjoint(all_q_)) continue;
+      ++query_;
+      const auto [x0, y0] = cell(near.xlo, near.ylo);
+      const auto [x1, y1] = cell(near.xhi, near.yhi);
+      for (std::size_t cx = x0; cx <= x1; ++cx) {
+        for (std::size_t cy = y0; cy <= y1; ++cy) {
+          for (std::size_t j : cells_[cx * n_ + cy]) {
+            if (seen_[j] == query_) continue;  // met in an earlier cell of this query
+            seen_[j] = query_;
+            if (near.disjoint(bq_[j])) continue;
+            if (strictly_inside(sum(i, j), z)) return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  static bool strictly_inside(const ConvexPiece& p, const RatPoint& z) {
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      if (orientation(p[k], p[(k + 1) % p.size()], z) != Sign::Positive) return false;
+    }
+    return true;
+  }
+
+  const ConvexPiece& sum(std::size_t i, std::size_t j) {
+    const std::uint64_t key = static_cast<std::uint64_t>(i) * pq_.size() + j;
+    auto it = made_.find(key);
+    if (it == made_.end()) it = made_.emplace(key, convex_sum(pp_[i], pq_[j])).first;
+    return it->second;
+  }
+
+  std::pair<std::size_t, std::size_t> cell(double x, double y) const {
+    auto index = [&](double v, double lo, double hi) {
+      const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
+      return std::min(n_ - 1, static_cast<std::size_t>(std::max(0.0, std::min(1.0, t)) * static_cast<double>(n_)));
+    };
+    return {index(x, all_q_.xlo, all_q_.xhi), index(y, all_q_.ylo, all_q_.yhi)};
+  }
+
+  const std::vector<ConvexPiece>& pp_;
+  const std::vector<ConvexPiece>& pq_;
+  std::vector<detail::Box> bp_, bq_;
+  detail::Box all_q_;
+  std::vector<std::size_t> order_p_;
+  std::size_t n_ = 1;
+  std::vector<std::vector<std::size_t>> cells_;
+  std::vector<std::size_t> seen_;  // per Q piece: the last query that visited it
+  std::size_t query_ = 0;
+  std::unordered_map<std::uint64_t, ConvexPiece> made_;
+};
+
+// What the map offers as tight: edges with the sum on both sides (for the reduced convolution,
+// only edges that segments run along both ways) and vertices with the sum all around.
+struct Candidates {
+  std::vector<char> edge, vertex;
+  std::size_t count = 0;
+};
+
+Candidates candidates_of(const PlanarMap& map, const std::vector<char>& in_sum, bool both_ways_only) {
+  const auto& he = map.halfedges();
+  Candidates c;
+  c.edge.assign(map.edge_count(), 0);
+  c.vertex.assign(map.vertices().size(), 0);
+  std::vector<char> all_in(map.vertices().size(), 1);
+  for (const auto& h : he) {
+    c.vertex[h.origin] = 1;
+    if (!in_sum[h.face]) all_in[h.origin] = 0;
+  }
+  for (std::size_t i = 0; i < c.vertex.size(); ++i) {
+    c.vertex[i] = c.vertex[i] && all_in[i];
+    c.count += c.vertex[i];
+  }
+  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
+    if (!in_sum[he[2 * e].face] || !in_sum[he[2 * e + 1].face]) continue;
+    if (both_ways_only && (map.forward(e, 0) == 0 || map.backward(e, 0) == 0)) continue;
+    c.edge[e] = 1;
+    ++c.count;
+  }
+  return c;
+}
+
+// The tight set among the candidates, with `inside` deciding whether a point lies in int(P) + Q.
+template <class InsideSomeSum>
+TightSet tight_of_map(const PlanarMap& map, Candidates c, InsideSomeSum&& inside) {
+  const std::vector<RatPoint>& v = map.vertices();
+  const auto& he = map.halfedges();
+  std::vector<char> on_tight_edge(v.size(), 0);
+  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
+    if (!c.edge[e]) continue;
+    const std::uint32_t a = he[2 * e].origin, b = he[2 * e + 1].origin;
+    if (inside(midpoint(v[a], v[b]))) {
+      c.edge[e] = 0;
+      continue;
+    }
+    on_tight_edge[a] = on_tight_edge[b] = 1;
+  }
+  for (std::uint32_t i = 0; i < v.size(); ++i) c.vertex[i] = c.vertex[i] && !on_tight_edge[i] && !inside(v[i]);
+  return map.points_and_segments(c.edge, c.vertex);
+}
+
 }  // namespace
 
 namespace detail {
 
 TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& sums,
                           bool both_ways_only) {
-  const std::vector<RatPoint>& v = map.vertices();
-  const auto& he = map.halfedges();
   const PieceGrid grid(sums);
-  std::vector<char> all_in(v.size(), 1), has_edge(v.size(), 0);
-  for (const auto& h : he) {
-    has_edge[h.origin] = 1;
-    if (!in_sum[h.face]) all_in[h.origin] = 0;
-  }
-  std::vector<char> tight_edge(map.edge_count(), 0), on_tight_edge(v.size(), 0);
-  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
-    if (!in_sum[he[2 * e].face] || !in_sum[he[2 * e + 1].face]) continue;
-    if (both_ways_only && (map.forward(e, 0) == 0 || map.backward(e, 0) == 0)) continue;
-    const std::uint32_t a = he[2 * e].origin, b = he[2 * e + 1].origin;
-    if (grid.inside_some_piece(midpoint(v[a], v[b]))) continue;
-    tight_edge[e] = 1;
-    on_tight_edge[a] = on_tight_edge[b] = 1;
-  }
-  std::vector<char> tight_vertex(v.size(), 0);
-  for (std::uint32_t i = 0; i < v.size(); ++i) {
-    tight_vertex[i] = has_edge[i] && all_in[i] && !on_tight_edge[i] && !grid.inside_some_piece(v[i]);
-  }
-  return map.points_and_segments(tight_edge, tight_vertex);
+  return tight_of_map(map, candidates_of(map, in_sum, both_ways_only), [&](const RatPoint& z) { return grid.inside_some_piece(z); });
+}
+
+TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& pieces_p,
+                          const std::vector<ConvexPiece>& pieces_q, bool both_ways_only) {
+  Candidates c = candidates_of(map, in_sum, both_ways_only);
+  if (c.count == 0) return {};
+  PairSums sums(pieces_p, pieces_q);
+  return tight_of_map(map, std::move(c), [&](const RatPoint& z) { return sums.inside_some_sum(z); });
 }
 
 }  // namespace detail

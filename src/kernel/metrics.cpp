@@ -97,6 +97,15 @@ mpq_class shoelace_term(const RatPoint& a, const RatPoint& b) {
 
 mpq_class twice_signed_area(std::span<const RatPoint> ring) {
   const std::size_t n = ring.size();
+  if (std::all_of(ring.begin(), ring.end(), [](const RatPoint& p) { return p.is_small(); })) {
+    // Shoelace terms below 2^(2 kSmallBits + 1) = 2^73: exact in __int128 for fewer than 2^54 vertices.
+    Int128 sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const RatPoint &a = ring[i], &b = ring[(i + 1) % n];
+      sum += Int128(a.ix()) * b.iy() - Int128(b.ix()) * a.iy();
+    }
+    return mpq_class(detail::to_mpz(sum));
+  }
   mpq_class sum = 0;
   for (std::size_t i = 1; i + 1 < n; ++i) sum += cross(ring[0], ring[i], ring[i + 1]);
   return sum;

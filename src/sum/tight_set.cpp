@@ -116,6 +116,9 @@ class PairSums {
 
   /// True when z lies strictly inside some P_i + Q_j.
   bool inside_some_sum(const RatPoint& z) {
+    // Candidates come in vertex (lexicographic) order, so neighbours often share a sum: the last
+    // one that held a point is tried first.
+    if (last_ != made_.end() && strictly_inside(last_->second, z)) return true;
     const double x = z.fx(), y = z.fy();
     for (std::size_t i : order_p_) {
       const detail::Box& b = bp_[i];
@@ -130,7 +133,10 @@ class PairSums {
             if (seen_[j] == query_) continue;  // met in an earlier cell of this query
             seen_[j] = query_;
             if (near.disjoint(bq_[j])) continue;
-            if (strictly_inside(sum(i, j), z)) return true;
+            if (strictly_inside(sum(i, j), z)) {
+              last_ = made_.find(key(i, j));
+              return true;
+            }
           }
         }
       }
@@ -146,10 +152,14 @@ class PairSums {
     return true;
   }
 
+  std::uint64_t key(std::size_t i, std::size_t j) const { return static_cast<std::uint64_t>(i) * pq_.size() + j; }
+
   const ConvexPiece& sum(std::size_t i, std::size_t j) {
-    const std::uint64_t key = static_cast<std::uint64_t>(i) * pq_.size() + j;
-    auto it = made_.find(key);
-    if (it == made_.end()) it = made_.emplace(key, convex_sum(pp_[i], pq_[j])).first;
+    auto it = made_.find(key(i, j));
+    if (it == made_.end()) {
+      it = made_.emplace(key(i, j), convex_sum(pp_[i], pq_[j])).first;
+      last_ = made_.end();  // a rehash invalidates iterators
+    }
     return it->second;
   }
 
@@ -171,6 +181,7 @@ class PairSums {
   std::vector<std::size_t> seen_;  // per Q piece: the last query that visited it
   std::size_t query_ = 0;
   std::unordered_map<std::uint64_t, ConvexPiece> made_;
+  std::unordered_map<std::uint64_t, ConvexPiece>::const_iterator last_ = made_.end();
 };
 
 // What the map offers as tight: edges with the sum on both sides (for the reduced convolution,

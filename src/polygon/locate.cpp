@@ -49,31 +49,10 @@ Location locate_in(const Polygon& ring, const RatPoint& p, const std::optional<P
   return crossing_rule(r.size(), [&r](std::size_t i) { return RatPoint(r[i]); }, p);  // no conversion of the ring
 }
 
-}  // namespace
-
-Location locate(const RatRing& ring, const RatPoint& p) {
-  return crossing_rule(ring.size(), [&ring](std::size_t i) -> const RatPoint& { return ring[i]; }, p);
-}
-
-Location locate(const PolygonWithHoles& polygon, const RatPoint& p) {
-  std::optional<Point> grid = as_grid_point(p);
-  Location outer = locate_in(polygon.outer(), p, grid);
-  if (outer != Location::Inside) return outer;
-  for (const Polygon& hole : polygon.holes()) {
-    switch (locate_in(hole, p, grid)) {
-      case Location::Inside: return Location::Outside;
-      case Location::Boundary: return Location::Boundary;
-      case Location::Outside: break;
-    }
-  }
-  return Location::Inside;
-}
-
-Location locate(const PolygonWithHoles& polygon, const Point& offset, const RatPoint& p) {
-  auto in_ring = [&](const Polygon& ring) {
-    const Ring& r = ring.vertices();
-    return crossing_rule(r.size(), [&](std::size_t i) { return RatPoint(r[i] + offset); }, p);
-  };
+// The outer ring decides unless p is inside it; then a hole holding p puts it outside, and a
+// hole through p puts it on the boundary. `in_ring` locates p in one ring.
+template <class InRing>
+Location locate_with_holes(const PolygonWithHoles& polygon, InRing&& in_ring) {
   const Location outer = in_ring(polygon.outer());
   if (outer != Location::Inside) return outer;
   for (const Polygon& hole : polygon.holes()) {
@@ -84,6 +63,24 @@ Location locate(const PolygonWithHoles& polygon, const Point& offset, const RatP
     }
   }
   return Location::Inside;
+}
+
+}  // namespace
+
+Location locate(const RatRing& ring, const RatPoint& p) {
+  return crossing_rule(ring.size(), [&ring](std::size_t i) -> const RatPoint& { return ring[i]; }, p);
+}
+
+Location locate(const PolygonWithHoles& polygon, const RatPoint& p) {
+  const std::optional<Point> grid = as_grid_point(p);
+  return locate_with_holes(polygon, [&](const Polygon& ring) { return locate_in(ring, p, grid); });
+}
+
+Location locate(const PolygonWithHoles& polygon, const Point& offset, const RatPoint& p) {
+  return locate_with_holes(polygon, [&](const Polygon& ring) {
+    const Ring& r = ring.vertices();
+    return crossing_rule(r.size(), [&](std::size_t i) { return RatPoint(r[i] + offset); }, p);
+  });
 }
 
 }  // namespace msum

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "decompose/finish.hpp"
 #include "sum/convolution.hpp"
 #include "sum/pipeline.hpp"
 
@@ -45,16 +46,9 @@ struct Shape {
 };
 Shape shape_of(const PolygonSet& set) {
   Shape out;
-  auto ring = [&](const Ring& r) {
-    const std::size_t n = r.size();
-    out.vertices += n;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (orientation(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) == Sign::Negative) ++out.reflex;
-    }
-  };
   for (const PolygonWithHoles& poly : set.polygons()) {
-    ring(poly.outer().vertices());
-    for (const Polygon& h : poly.holes()) ring(h.vertices());
+    out.vertices += poly.vertex_count();
+    out.reflex += decompose_detail::reflex_vertex_count(poly);
     out.holes += poly.holes().size();
   }
   return out;

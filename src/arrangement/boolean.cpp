@@ -92,31 +92,30 @@ BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, 
   stage.reset();
   stage.emplace("extracting the result");
 
+  // Per face: bit 0 in A, bit 1 in B, bit 2 in the result; a vertex or edge gets the bits of the
+  // faces around it (the closed sets A and B hold it when a face beside it is in them).
+  constexpr std::uint8_t kA = 1, kB = 2, kIn = 4;
   const std::size_t nf = map.faces().size();
-  std::vector<char> in_a(nf), in_b(nf), in(nf);
+  std::vector<std::uint8_t> face(nf);
+  std::vector<char> in(nf);
   for (std::uint32_t f = 0; f < nf; ++f) {
-    in_a[f] = map.winding(f, 0) > 0;
-    in_b[f] = map.winding(f, 1) > 0;
-    in[f] = apply(op, in_a[f], in_b[f]);
+    const bool a = map.winding(f, 0) > 0, b = map.winding(f, 1) > 0;
+    in[f] = apply(op, a, b);
+    face[f] = static_cast<std::uint8_t>((a ? kA : 0) | (b ? kB : 0) | (in[f] ? kIn : 0));
   }
   BooleanResult result;
   result.polygons = map.region_polygons(in);
 
   const auto& he = map.halfedges();
+  std::vector<std::uint8_t> vertex(map.vertices().size(), 0);
+  for (const auto& h : he) vertex[h.origin] |= face[h.face];
   std::vector<char> edge_in(map.edge_count(), 0), vertex_in(map.vertices().size(), 0);
-  std::vector<char> vertex_a(map.vertices().size(), 0), vertex_b(vertex_a), vertex_result(vertex_a);
-  for (std::uint32_t h = 0; h < he.size(); ++h) {
-    const std::uint32_t f = he[h].face;
-    vertex_a[he[h].origin] |= in_a[f];
-    vertex_b[he[h].origin] |= in_b[f];
-    vertex_result[he[h].origin] |= in[f];
-  }
   for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
-    const std::uint32_t f = he[2 * e].face, g = he[2 * e + 1].face;
-    edge_in[e] = !in[f] && !in[g] && apply(op, in_a[f] || in_a[g], in_b[f] || in_b[g]);
+    const std::uint8_t both = face[he[2 * e].face] | face[he[2 * e + 1].face];
+    edge_in[e] = !(both & kIn) && apply(op, both & kA, both & kB);
   }
   for (std::uint32_t v = 0; v < vertex_in.size(); ++v) {
-    vertex_in[v] = !vertex_result[v] && apply(op, vertex_a[v], vertex_b[v]);
+    vertex_in[v] = !(vertex[v] & kIn) && apply(op, vertex[v] & kA, vertex[v] & kB);
   }
   result.degenerate = map.points_and_segments(edge_in, vertex_in);
 

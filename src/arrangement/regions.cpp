@@ -9,7 +9,7 @@
 // is a strict corner once straight vertices are removed.
 #include <algorithm>
 #include <numeric>
-#include <unordered_map>
+#include <cstdint>
 
 #include "msum/arrangement.hpp"
 #include "msum/error.hpp"
@@ -75,7 +75,7 @@ std::vector<RatPolygonWithHoles> PlanarMap::region_polygons(const std::vector<ch
   // its smallest vertex. Rings and polygons sort by index sequences, which is the order of their
   // point sequences, so no point is compared or copied before the result is built.
   std::vector<IndexPolygon> polygons;
-  std::unordered_map<std::uint32_t, std::size_t> polygon_of_part;
+  std::vector<std::size_t> polygon_of_part(faces_.size(), SIZE_MAX);  // by the part's root face
   std::vector<std::pair<std::uint32_t, IndexRing>> holes;
   IndexRing walk;
   for (const std::vector<std::uint32_t>& cycle : boundary_halfedge_cycles(in)) {
@@ -93,16 +93,16 @@ std::vector<RatPolygonWithHoles> PlanarMap::region_polygons(const std::vector<ch
     std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end()), ring.end());
     const std::uint32_t part = find(parent, halfedges_[cycle.front()].face);
     if (counter_clockwise(ring, vertices_)) {
-      MSUM_CHECK(polygon_of_part.emplace(part, polygons.size()).second);
+      MSUM_CHECK(polygon_of_part[part] == SIZE_MAX);
+      polygon_of_part[part] = polygons.size();
       polygons.push_back(IndexPolygon{std::move(ring), {}});
     } else {
       holes.emplace_back(part, std::move(ring));
     }
   }
   for (auto& [part, ring] : holes) {
-    const auto it = polygon_of_part.find(part);
-    MSUM_CHECK(it != polygon_of_part.end());
-    polygons[it->second].holes.push_back(std::move(ring));
+    MSUM_CHECK(polygon_of_part[part] != SIZE_MAX);
+    polygons[polygon_of_part[part]].holes.push_back(std::move(ring));
   }
   for (IndexPolygon& p : polygons) std::sort(p.holes.begin(), p.holes.end());
   std::sort(polygons.begin(), polygons.end());
@@ -119,33 +119,44 @@ std::vector<RatPolygonWithHoles> PlanarMap::region_polygons(const std::vector<ch
 
 PointsAndSegments PlanarMap::points_and_segments(const std::vector<char>& edge_in, const std::vector<char>& vertex_in) const {
   PointsAndSegments out;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> chosen;  // (u, v), u < v
+  // Chosen edges (a, b), a < b (halfedge 2e runs from the smaller vertex), sorted by a: the
+  // chosen edges leaving a vertex upwards in the order are then one binary search away.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> chosen;
   std::vector<char> on_chosen_edge(vertices_.size(), 0);
   for (std::uint32_t e = 0; e < edge_count(); ++e) {
     if (!edge_in[e]) continue;
     const std::uint32_t a = halfedges_[2 * e].origin, b = halfedges_[2 * e + 1].origin;
-    chosen.emplace_back(a, b);  // a < b: halfedge 2e runs from the smaller vertex
+    chosen.emplace_back(a, b);
     on_chosen_edge[a] = on_chosen_edge[b] = 1;
   }
-  // Maximal segments: follow each chain of collinear chosen edges from its first edge.
-  std::unordered_multimap<std::uint32_t, std::uint32_t> from, to;
-  for (const auto& [a, b] : chosen) {
-    from.emplace(a, b);
-    to.emplace(b, a);
-  }
-  auto continues = [&](std::uint32_t a, std::uint32_t b, const std::unordered_multimap<std::uint32_t, std::uint32_t>& m,
-                       std::uint32_t at) -> std::int64_t {
-    auto [lo, hi] = m.equal_range(at);
-    for (auto it = lo; it != hi; ++it) {
-      if (orientation(vertices_[a], vertices_[b], vertices_[it->second]) == Sign::Zero) return it->second;
+  if (!chosen.empty()) {
+    std::sort(chosen.begin(), chosen.end());
+    // The chosen edge from `at` to a larger vertex that continues a -> b straight on, if any.
+    auto continues = [&](std::uint32_t a, std::uint32_t b, std::uint32_t at) -> std::int64_t {
+      auto it = std::lower_bound(chosen.begin(), chosen.end(), std::make_pair(at, 0u));
+      for (; it != chosen.end() && it->first == at; ++it) {
+        if (orientation(vertices_[a], vertices_[b], vertices_[it->second]) == Sign::Zero) return it->second;
+      }
+      return -1;
+    };
+    // An edge is the first of its chain unless a chosen edge ends at its smaller vertex on the
+    // same line (collinear edges meet only end to end: edges never overlap).
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_end(chosen.size());
+    for (std::size_t k = 0; k < chosen.size(); ++k) by_end[k] = {chosen[k].second, chosen[k].first};
+    std::sort(by_end.begin(), by_end.end());
+    auto starts_chain = [&](std::uint32_t a, std::uint32_t b) {
+      auto it = std::lower_bound(by_end.begin(), by_end.end(), std::make_pair(a, 0u));
+      for (; it != by_end.end() && it->first == a; ++it) {
+        if (orientation(vertices_[it->second], vertices_[a], vertices_[b]) == Sign::Zero) return false;
+      }
+      return true;
+    };
+    for (const auto& [a, b] : chosen) {
+      if (!starts_chain(a, b)) continue;
+      std::uint32_t end = b;
+      for (std::int64_t next; (next = continues(a, end, end)) >= 0;) end = static_cast<std::uint32_t>(next);
+      out.segments.emplace_back(vertices_[a], vertices_[end]);
     }
-    return -1;
-  };
-  for (const auto& [a, b] : chosen) {
-    if (continues(a, b, to, a) >= 0) continue;  // not the first edge of its chain
-    std::uint32_t end = b;
-    for (std::int64_t next; (next = continues(a, end, from, end)) >= 0;) end = static_cast<std::uint32_t>(next);
-    out.segments.emplace_back(vertices_[a], vertices_[end]);
   }
   for (std::uint32_t v = 0; v < vertices_.size(); ++v) {
     if (vertex_in[v] && !on_chosen_edge[v]) out.points.push_back(vertices_[v]);

@@ -66,6 +66,13 @@ struct RingInput {
   }
 
   void add_set(const RatPolygonSet& set, std::uint32_t label) {
+    std::size_t n = 0;
+    for (const RatPolygonWithHoles& p : set) {
+      n += p.outer.size();
+      for (const RatRing& h : p.holes) n += h.size();
+    }
+    pool.reserve(pool.size() + n);
+    segments.reserve(segments.size() + n);
     for (const RatPolygonWithHoles& p : set) {
       add_ring(p.outer, true, label);
       for (const RatRing& h : p.holes) add_ring(h, false, label);

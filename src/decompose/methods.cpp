@@ -7,6 +7,7 @@
 
 #include "decompose/decompose_internal.hpp"
 #include "decompose/finish.hpp"
+#include "decompose/monotone.hpp"
 
 namespace msum {
 
@@ -113,8 +114,13 @@ MethodOutput run_method(const PolygonWithHoles& polygon, const DecompositionOpti
     out.chords += diagonals.size() + ring.bridges;
   };
   const bool by_ears = options.method == M::NaiveTriangulation || options.method == M::HertelMehlhorn;
+  // Any triangulation will do for these two: the O(n log n) sweep, holes without bridges, unless
+  // rings touch.
+  if (by_ears) {
+    if (std::optional<MethodOutput> swept = swept_decomposition(polygon, options.method == M::HertelMehlhorn)) return *swept;
+  }
   for (const VertexRing& ring : make_vertex_rings(polygon)) {
-    // Any triangulation will do for these two: ears, without the O(n^3) table.
+    // Touching rings: ears on the bridged ring, without the O(n^3) table.
     if (std::optional<std::vector<Diagonal>> ears = by_ears ? ear_triangulation(ring) : std::nullopt) {
       emit(ring, options.method == M::HertelMehlhorn ? hertel_mehlhorn_of(ring, *ears) : *ears);
       continue;

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: Apache-2.0
+// The swept triangulation (monotone partition + stacks) and Hertel-Mehlhorn on it, on seeded and degenerate polygons.
+//
+// Properties, for every polygon whose rings do not touch: n - 2 + 2h triangles (n vertices, h
+// holes), each counter-clockwise with positive area, every vertex used, areas summing exactly to
+// the polygon's area, and the triangles tiling the polygon (oracle::partition_defects, an
+// independent exact check). Touching rings give nothing (the caller bridges them). Hertel-Mehlhorn
+// on the triangles: convex pieces tiling the polygon, no removable diagonal left (each kept one is
+// essential at one of its ends), at most 2r + 1 - h pieces.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "decompose/monotone.hpp"
+#include "msum/decompose.hpp"
+#include "msum/polygon.hpp"
+#include "support/exact_partition.hpp"
+#include "support/generators.hpp"
+#include "support/test_polygons.hpp"
+
+namespace msum {
+namespace {
+
+using decompose_detail::monotone_triangulation;
+using decompose_detail::ring_vertices;
+using decompose_detail::RingVertices;
+using decompose_detail::Triangle;
+
+PolygonWithHoles make_polygon(const std::vector<Ring>& rings) {
+  Result<PolygonWithHoles> p = PolygonWithHoles::from_rings(rings);
+  if (!p.ok()) throw std::runtime_error(p.error().describe());
+  return std::move(p).take();
+}
+
+mpz_class twice_area(const Point& a, const Point& b, const Point& c) {
+  const mpz_class ax(a.x), ay(a.y), bx(b.x), by(b.y), cx(c.x), cy(c.y);
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+RatRing ring_of(const RingVertices& rv, const std::vector<std::size_t>& cycle) {
+  RatRing r;
+  for (std::size_t v : cycle) r.emplace_back(rv.points[v]);
+  return r;
+}
+
+// Every property of the file comment; `label` names the case on failure.
+void expect_triangulation(const PolygonWithHoles& p, const std::string& label, bool oracle = true) {
+  SCOPED_TRACE(label);
+  const RingVertices rv = ring_vertices(p);
+  const std::optional<std::vector<Triangle>> t = monotone_triangulation(rv);
+  ASSERT_TRUE(t.has_value()) << "rings do not touch, yet no triangulation";
+  const std::size_t n = rv.size(), h = p.holes().size();
+  EXPECT_EQ(t->size(), n - 2 + 2 * h);
+  mpz_class total = 0;
+  std::vector<char> used(n, 0);
+  std::vector<RatRing> pieces;
+  for (const Triangle& tri : *t) {
+    const mpz_class a = twice_area(rv.points[tri[0]], rv.points[tri[1]], rv.points[tri[2]]);
+    EXPECT_GT(sgn(a), 0) << "flat or clockwise triangle";
+    total += a;
+    for (std::size_t v : tri) used[v] = 1;
+    pieces.push_back(ring_of(rv, {tri[0], tri[1], tri[2]}));
+  }
+  EXPECT_EQ(mpq_class(total), 2 * p.area());
+  for (std::size_t v = 0; v < n; ++v) EXPECT_TRUE(used[v]) << "vertex " << v << " in no triangle";
+  if (oracle) {
+    for (const std::string& defect : oracle::partition_defects(p, pieces)) ADD_FAILURE() << defect;
+  }
+
+  // Hertel-Mehlhorn on these triangles.
+  const decompose_detail::VertexPieces hm = decompose_detail::hertel_mehlhorn_of_triangles(rv, *t);
+  std::vector<RatRing> merged;
+  for (const auto& cycle : hm.pieces) merged.push_back(without_straight_vertices(ring_of(rv, cycle)));
+  if (oracle) {
+    for (const std::string& defect : oracle::partition_defects(p, merged)) ADD_FAILURE() << "hertel-mehlhorn: " << defect;
+  }
+  const std::size_t r = testdata::reflex_count(p);
+  EXPECT_LE(merged.size() + h, 2 * r + 1) << "hertel-mehlhorn: more than 2r + 1 - h pieces";
+  EXPECT_EQ(merged.size() + h, hm.diagonals + 1) << "pieces = kept diagonals + 1 - h";
+}
+
+TEST(MonotoneTriangulation, SeededFamilies) {
+  using gen::Family;
+  for (Family family : {Family::RandomSimple, Family::Star, Family::Comb, Family::Fork, Family::Knife,
+                        Family::CollinearComb, Family::Holes, Family::StarHoles}) {
+    for (int size : {3, 5, 8, 20, 40}) {
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        const int arg = family == Family::RandomSimple ? size + 3 : size;
+        const gen::Case gc = gen::make_case(family, arg, seed);
+        expect_triangulation(make_polygon(gc.rings), gc.describe(), size <= 20);
+      }
+    }
+  }
+}
+
+TEST(MonotoneTriangulation, SmallGridsWithEqualYAndCollinearRuns) {
+  // Random star-shaped polygons rounded onto tiny grids: many vertices share a y, many are
+  // collinear, edges are horizontal. Holes: a polygon with holes on a coarse grid.
+  for (Coord scale : {8, 12, 20, 40}) {
+    for (int n : {6, 10, 16, 30}) {
+      if (2 * n > 3 * scale) continue;  // too many vertices for the grid
+      for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+        const gen::Case gc = gen::make_case(gen::Family::RandomSimple, n, seed, scale);
+        expect_triangulation(make_polygon(gc.rings), gc.describe());
+      }
+    }
+  }
+  for (int holes : {1, 4, 9}) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const gen::Case gc = gen::make_case(gen::Family::Holes, holes, seed, 40);
+      expect_triangulation(make_polygon(gc.rings), gc.describe());
+    }
+  }
+}
+
+TEST(MonotoneTriangulation, ApexOnTheLineOfAStackEdge) {
+  // Left chain T, A, B, C bulges east (A and B reflex); R1 lies on the line A B beyond B, so the
+  // fan from R1 over the stack (R2, A, B) would have a flat triangle R1, A, B.
+  const Ring ring = {{0, 20}, {2, 15}, {3, 10}, {0, 0}, {4, 5}, {10, 17}};
+  expect_triangulation(make_polygon({ring}), "apex on stack line");
+  // The same at the bottom vertex: C on the line A B.
+  expect_triangulation(make_polygon({{{0, 20}, {2, 15}, {3, 10}, {4, 5}, {10, 17}}}), "bottom on stack line");
+}
+
+TEST(MonotoneTriangulation, HorizontalEdgesSplitAndMergeVertices) {
+  // A comb with teeth up and down (split and merge vertices on horizontal edges, all sharing y).
+  const Ring ring = {{0, 0}, {2, 0}, {2, 3}, {3, 3}, {3, 0}, {5, 0}, {5, 3}, {6, 3}, {6, 0}, {8, 0}, {8, 6},
+                     {6, 6}, {6, 4}, {5, 4}, {5, 6}, {3, 6}, {3, 4}, {2, 4}, {2, 6}, {0, 6}};
+  expect_triangulation(make_polygon({ring}), "double comb");
+  // Holes whose vertices share y with the outer ring's and with each other, touching nothing.
+  const Ring outer = testdata::rect(0, 0, 12, 6);
+  Ring h1 = testdata::rect(1, 1, 3, 5), h2 = testdata::rect(4, 1, 6, 5), h3 = {{7, 1}, {9, 3}, {11, 1}};
+  for (Ring* h : {&h1, &h2, &h3}) std::reverse(h->begin(), h->end());
+  expect_triangulation(make_polygon({outer, h1, h2, h3}), "aligned holes");
+  // Collinear runs on the outer ring and on a hole.
+  const Ring outer2 = {{0, 0}, {2, 0}, {4, 0}, {6, 0}, {6, 2}, {6, 4}, {4, 4}, {2, 4}, {0, 4}, {0, 2}};
+  Ring hole2 = {{2, 1}, {3, 1}, {4, 1}, {4, 3}, {3, 3}, {2, 3}};
+  std::reverse(hole2.begin(), hole2.end());
+  expect_triangulation(make_polygon({outer2, hole2}), "collinear runs");
+}
+
+TEST(MonotoneTriangulation, TouchingRingsAreLeftToTheBridgedPath) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const gen::Case gc = gen::make_case(gen::Family::TouchingHoles, 4, seed);
+    const PolygonWithHoles p = make_polygon(gc.rings);
+    EXPECT_FALSE(monotone_triangulation(ring_vertices(p)).has_value()) << gc.describe();
+    // decompose() still triangulates them (ear clipping on the bridged ring).
+    DecompositionOptions options;
+    options.method = DecompositionMethod::NaiveTriangulation;
+    EXPECT_TRUE(decompose(p, options).ok()) << gc.describe();
+  }
+  // A hole vertex inside an outer edge (not at a vertex).
+  Ring hole = {{2, 0}, {3, 2}, {1, 2}};
+  std::reverse(hole.begin(), hole.end());
+  const PolygonWithHoles p = make_polygon({testdata::rect(0, 0, 4, 4), hole});
+  EXPECT_FALSE(monotone_triangulation(ring_vertices(p)).has_value());
+}
+
+}  // namespace
+}  // namespace msum

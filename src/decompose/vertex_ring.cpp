@@ -19,6 +19,7 @@
 #include <numeric>
 
 #include "decompose/decompose_internal.hpp"
+#include "decompose/monotone.hpp"
 
 namespace msum::decompose_detail {
 
@@ -245,6 +246,7 @@ std::vector<VertexRing> make_vertex_rings(const PolygonWithHoles& polygon) {
 }
 
 DiagonalTable::DiagonalTable(const VertexRing& ring, bool reflex_only) : n_(ring.size()), valid_(n_ * n_, 0) {
+  if (visibility_table(ring, reflex_only, valid_)) return;  // simple ring: walk the triangulation
   const std::vector<Point>& p = ring.points;
   for (std::size_t i = 0; i < n_; ++i) {
     for (std::size_t j = i + 1; j < n_; ++j) {

@@ -9,11 +9,13 @@
 // essential at one of its ends), at most 2r + 1 - h pieces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "decompose/decompose_internal.hpp"
 #include "decompose/monotone.hpp"
 #include "msum/decompose.hpp"
 #include "msum/polygon.hpp"
@@ -157,6 +159,67 @@ TEST(MonotoneTriangulation, TouchingRingsAreLeftToTheBridgedPath) {
   std::reverse(hole.begin(), hole.end());
   const PolygonWithHoles p = make_polygon({testdata::rect(0, 0, 4, 4), hole});
   EXPECT_FALSE(monotone_triangulation(ring_vertices(p)).has_value());
+}
+
+}  // namespace
+}  // namespace msum
+
+namespace msum {
+namespace {
+
+// The closed segment [c, d] meets the open segment (a, b): exact orientations, written here
+// independently of vertex_ring.cpp.
+bool meets_open(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const Sign o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  auto strictly_between = [](const Point& p, const Point& q, const Point& x) {  // x on line pq
+    return (x != p && x != q) && std::min(p.x, q.x) <= x.x && x.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= x.y &&
+           x.y <= std::max(p.y, q.y);
+  };
+  if (o1 == Sign::Zero && strictly_between(a, b, c)) return true;
+  if (o2 == Sign::Zero && strictly_between(a, b, d)) return true;
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    // Collinear: overlap in more than a point of the closed [c, d] with the open (a, b).
+    return strictly_between(c, d, a) || strictly_between(c, d, b) || (c == a && d == b) || (c == b && d == a);
+  }
+  return o1 != o2 && o1 != Sign::Zero && o2 != Sign::Zero && o3 != o4 && o3 != Sign::Zero && o4 != Sign::Zero;
+}
+
+TEST(VisibilityTable, EqualsEveryPairTestedOnSimpleRings) {
+  using gen::Family;
+  std::size_t compared = 0;
+  for (Family family : {Family::RandomSimple, Family::Star, Family::Comb, Family::Fork, Family::Knife, Family::CollinearComb}) {
+    for (int size : {4, 8, 16, 30}) {
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        for (Coord scale : {Coord{12}, gen::kDefaultScale}) {
+          const int arg = family == Family::RandomSimple ? size + 3 : size;
+          if (scale == 12 && (family != Family::RandomSimple || size > 8)) continue;  // small grids: random only
+          const gen::Case gc = gen::make_case(family, arg, seed, scale);
+          SCOPED_TRACE(gc.describe());
+          const std::vector<decompose_detail::VertexRing> rings = decompose_detail::make_vertex_rings(make_polygon(gc.rings));
+          ASSERT_EQ(rings.size(), 1u);
+          const decompose_detail::VertexRing& ring = rings[0];
+          const std::size_t n = ring.size();
+          for (bool reflex_only : {false, true}) {
+            const decompose_detail::DiagonalTable table(ring, reflex_only);
+            for (std::size_t i = 0; i < n; ++i) {
+              for (std::size_t j = 0; j < n; ++j) {
+                bool expected = i != j && j != ring.next(i) && i != ring.next(j) &&
+                                (!reflex_only || ring.reflex[i] || ring.reflex[j]) &&
+                                decompose_detail::points_into_corner(ring, i, j) &&
+                                decompose_detail::points_into_corner(ring, j, i);
+                for (std::size_t k = 0; k < n && expected; ++k) {
+                  if (meets_open(ring.points[i], ring.points[j], ring.points[k], ring.points[ring.next(k)])) expected = false;
+                }
+                ASSERT_EQ(table(i, j), expected) << "pair " << i << ", " << j << (reflex_only ? " (reflex only)" : "");
+                ++compared;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 10000u);
 }
 
 }  // namespace

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: Apache-2.0
+// The diagonal table of a simple vertex ring by walking its triangulation from each source: output-sensitive.
+//
+// A pair (v, w) is a diagonal of a simple polygon exactly when the open segment v w lies in the
+// open interior. Such a segment starts inside a triangle at v (or along a triangulation diagonal
+// at v) and crosses triangulation diagonals at interior points only. So, from v (the visibility
+// walk over a triangulation, e.g. Guibas, Hershberger, Leven, Sharir, Tarjan 1987, Section 2, in
+// its simplest form): for each triangle (v, a, b) the ends a and b are seen; across the side
+// a b, with the open wedge of directions from v between a and b, enter the next triangle
+// (b, a, c); c is seen when its direction lies strictly inside the wedge (on a wedge ray, the
+// segment would pass through the vertex that bounds it); the wedge is cut to each of the sides
+// a c and c b and the walk goes on across those that are diagonals while the wedge is not empty.
+// The dual graph of a simple polygon's triangulation is a tree, so every triangle is entered at
+// most once per source: O(triangles entered) per source, about the number of vertices seen,
+// instead of O(n) pairs times O(n) edges. All directions of one walk lie in the half-plane of
+// directions beyond the first side, so "further counter-clockwise" is one orientation.
+// Predicates: grid orientations (exact in __int128).
+// Only for rings without bridges or repeated points (the swept triangulation needs distinct
+// points); otherwise the caller tests every pair.
+#include <algorithm>
+
+#include "decompose/decompose_internal.hpp"
+#include "decompose/monotone.hpp"
+#include "kernel/budget_tick.hpp"
+
+namespace msum::decompose_detail {
+
+namespace {
+
+class VisibilityWalk {
+ public:
+  VisibilityWalk(const std::vector<Point>& points, const std::vector<Triangle>& triangles)
+      : pts_(points), tri_(triangles), across_(3 * triangles.size(), kNone) {
+    // Pair the halfedges of shared sides: sort by (smaller end, larger end).
+    std::vector<std::size_t> hs(3 * triangles.size());
+    for (std::size_t h = 0; h < hs.size(); ++h) hs[h] = h;
+    auto key = [&](std::size_t h) {
+      const std::size_t a = from(h), b = to(h);
+      return std::make_pair(std::min(a, b), std::max(a, b));
+    };
+    std::sort(hs.begin(), hs.end(), [&](std::size_t x, std::size_t y) { return key(x) < key(y); });
+    for (std::size_t k = 0; k + 1 < hs.size(); ++k) {
+      if (key(hs[k]) == key(hs[k + 1])) {
+        across_[hs[k]] = hs[k + 1];
+        across_[hs[k + 1]] = hs[k];
+      }
+    }
+    around_.assign(points.size(), {});
+    for (std::size_t h = 0; h < hs.size(); ++h) around_[from(h)].push_back(h);
+  }
+
+  /// Calls seen(w) for every w such that v w is a diagonal or a ring edge (seen more than once
+  /// for triangulation edges at v).
+  template <class Seen>
+  void from_source(std::size_t v, Seen&& seen) {
+    v_ = v;
+    for (std::size_t h : around_[v]) {  // h = v -> a in triangle (v, a, b)
+      const std::size_t a = to(h), b = to(next(h));
+      seen(a);
+      seen(b);
+      walk(next(h), a, b, seen);
+    }
+  }
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t from(std::size_t h) const { return tri_[h / 3][h % 3]; }
+  std::size_t to(std::size_t h) const { return tri_[h / 3][(h % 3 + 1) % 3]; }
+  std::size_t next(std::size_t h) const { return h / 3 * 3 + (h % 3 + 1) % 3; }
+  Sign turn(std::size_t x, std::size_t y) const { return orientation(pts_[v_], pts_[x], pts_[y]); }
+
+  // Cross the side h = p -> q (p to the right seen from v) within the open wedge from ray v r
+  // counter-clockwise to ray v l.
+  template <class Seen>
+  void walk(std::size_t h, std::size_t r, std::size_t l, Seen& seen) {
+    const std::size_t t = across_[h];
+    if (t == kNone) return;  // a ring edge
+    detail::budget_tick();
+    // t = q -> p in the triangle (q, p, c).
+    const std::size_t p = to(t), c = to(next(t)), q = from(t);
+    if (turn(r, c) == Sign::Positive && turn(c, l) == Sign::Positive) seen(c);
+    // Side p -> c: the wedge from max(r, p) to min(l, c); side c -> q: from max(r, c) to min(l, q).
+    const std::size_t r1 = turn(r, p) == Sign::Positive ? p : r, l1 = turn(l, c) == Sign::Positive ? l : c;
+    if (turn(r1, l1) == Sign::Positive) walk(next(t), r1, l1, seen);  // p -> c
+    const std::size_t r2 = turn(r, c) == Sign::Positive ? c : r, l2 = turn(l, q) == Sign::Positive ? l : q;
+    if (turn(r2, l2) == Sign::Positive) walk(next(next(t)), r2, l2, seen);  // c -> q
+  }
+
+  const std::vector<Point>& pts_;
+  const std::vector<Triangle>& tri_;
+  std::vector<std::size_t> across_;
+  std::vector<std::vector<std::size_t>> around_;
+  std::size_t v_ = 0;
+};
+
+}  // namespace
+
+bool visibility_table(const VertexRing& ring, bool reflex_only, std::vector<unsigned char>& valid) {
+  const std::size_t n = ring.size();
+  if (ring.bridges != 0 || n < 4) return false;
+  RingVertices rv;
+  rv.points = ring.points;
+  rv.next.resize(n);
+  rv.prev.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rv.next[i] = ring.next(i);
+    rv.prev[i] = ring.prev(i);
+  }
+  const std::optional<std::vector<Triangle>> triangles = monotone_triangulation(rv);
+  if (!triangles) return false;  // repeated points (rings touching)
+  VisibilityWalk walk(ring.points, *triangles);
+  for (std::size_t v = 0; v < n; ++v) {
+    if (reflex_only && !ring.reflex[v]) continue;  // its pairs with reflex ends are found from them
+    walk.from_source(v, [&](std::size_t w) {
+      if (w == ring.next(v) || w == ring.prev(v)) return;  // ring edges are not diagonals
+      valid[v * n + w] = valid[w * n + v] = 1;
+    });
+  }
+  return true;
+}
+
+}  // namespace msum::decompose_detail

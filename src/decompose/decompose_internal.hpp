@@ -148,6 +148,10 @@ class DiagonalTable {
 /// positions: orientation() alone reads turning back as straight.
 bool convex_turn(const Point& a, const Point& b, const Point& c);
 
+/// The open grid segment (p, q) meets the closed segment [a, b] (bounding boxes, then grid
+/// orientations; exact).
+bool open_segment_meets(const Point& p, const Point& q, const Point& a, const Point& b);
+
 /// True when position j lies strictly inside the corner at position i (direction test only).
 bool points_into_corner(const VertexRing& ring, std::size_t i, std::size_t j);
 

@@ -54,10 +54,9 @@ struct VertexPieces {
 };
 VertexPieces hertel_mehlhorn_of_triangles(const RingVertices& rings, const std::vector<Triangle>& triangles);
 
-/// Fills the n x n table `valid` (all zero on entry) with the diagonals of a simple vertex ring,
-/// all of them or only those with a reflex end, by walking the swept triangulation from each
-/// source (visibility_table.cpp). False, leaving `valid` untouched, for a ring with bridges or
-/// repeated points.
+/// Fills the n x n table `valid` (all zero on entry) with the diagonals of a vertex ring, all of
+/// them or only those with a reflex end, by walking the swept triangulation of the polygon from
+/// each source (visibility_table.cpp). False, leaving `valid` untouched, where rings touch.
 bool visibility_table(const VertexRing& ring, bool reflex_only, std::vector<unsigned char>& valid);
 
 /// naive-triangulation (false) or hertel-mehlhorn (true) on the swept triangulation

@@ -35,28 +35,6 @@ bool on_closed_segment(const Point& p, const Point& a, const Point& b) {
          p.y <= std::max(a.y, b.y);
 }
 
-// The open segment (p, q) meets the closed segment [a, b].
-bool open_segment_meets(const Point& p, const Point& q, const Point& a, const Point& b) {
-  if (std::max(a.x, b.x) < std::min(p.x, q.x) || std::min(a.x, b.x) > std::max(p.x, q.x) ||
-      std::max(a.y, b.y) < std::min(p.y, q.y) || std::min(a.y, b.y) > std::max(p.y, q.y)) {
-    return false;
-  }
-  const int o1 = orient(p, q, a), o2 = orient(p, q, b);
-  if (o1 * o2 > 0) return false;
-  if (o1 == 0 && o2 == 0) {
-    // Collinear: compare along the dominant axis of p->q.
-    const bool by_x = p.x != q.x;
-    const Coord sp = by_x ? p.x : p.y, sq = by_x ? q.x : q.y;
-    const Coord sa = by_x ? a.x : a.y, sb = by_x ? b.x : b.y;
-    const Coord lo = std::min(sp, sq), hi = std::max(sp, sq);
-    return std::max(sa, sb) > lo && std::min(sa, sb) < hi;
-  }
-  const int o3 = orient(a, b, p), o4 = orient(a, b, q);
-  if (o3 * o4 > 0) return false;
-  // One common point; it is outside the open segment only when it is p or q.
-  return !on_closed_segment(p, a, b) && !on_closed_segment(q, a, b);
-}
-
 struct UnionFind {
   std::vector<std::size_t> parent;
   explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
@@ -98,6 +76,28 @@ bool bridge_is_visible(const Point& h, const Point& v, const std::vector<Ring>& 
 
 
 }  // namespace
+
+// The open segment (p, q) meets the closed segment [a, b].
+bool open_segment_meets(const Point& p, const Point& q, const Point& a, const Point& b) {
+  if (std::max(a.x, b.x) < std::min(p.x, q.x) || std::min(a.x, b.x) > std::max(p.x, q.x) ||
+      std::max(a.y, b.y) < std::min(p.y, q.y) || std::min(a.y, b.y) > std::max(p.y, q.y)) {
+    return false;
+  }
+  const int o1 = orient(p, q, a), o2 = orient(p, q, b);
+  if (o1 * o2 > 0) return false;
+  if (o1 == 0 && o2 == 0) {
+    // Collinear: compare along the dominant axis of p->q.
+    const bool by_x = p.x != q.x;
+    const Coord sp = by_x ? p.x : p.y, sq = by_x ? q.x : q.y;
+    const Coord sa = by_x ? a.x : a.y, sb = by_x ? b.x : b.y;
+    const Coord lo = std::min(sp, sq), hi = std::max(sp, sq);
+    return std::max(sa, sb) > lo && std::min(sa, sb) < hi;
+  }
+  const int o3 = orient(a, b, p), o4 = orient(a, b, q);
+  if (o3 * o4 > 0) return false;
+  // One common point; it is outside the open segment only when it is p or q.
+  return !on_closed_segment(p, a, b) && !on_closed_segment(q, a, b);
+}
 
 bool points_into_corner(const VertexRing& ring, std::size_t i, std::size_t j) {
   // A ring corner is never a full turn (that needs a dangling edge), so corners.cpp's sector test,
@@ -246,7 +246,7 @@ std::vector<VertexRing> make_vertex_rings(const PolygonWithHoles& polygon) {
 }
 
 DiagonalTable::DiagonalTable(const VertexRing& ring, bool reflex_only) : n_(ring.size()), valid_(n_ * n_, 0) {
-  if (visibility_table(ring, reflex_only, valid_)) return;  // simple ring: walk the triangulation
+  if (visibility_table(ring, reflex_only, valid_)) return;  // rings not touching: walk the triangulation
   const std::vector<Point>& p = ring.points;
   for (std::size_t i = 0; i < n_; ++i) {
     for (std::size_t j = i + 1; j < n_; ++j) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The diagonal table of a simple vertex ring by walking its triangulation from each source: output-sensitive.
+// The diagonal table of a vertex ring by walking the polygon's triangulation from each source: output-sensitive.
 //
 // A pair (v, w) is a diagonal of a simple polygon exactly when the open segment v w lies in the
 // open interior. Such a segment starts inside a triangle at v (or along a triangulation diagonal
@@ -10,13 +10,17 @@
 // (b, a, c); c is seen when its direction lies strictly inside the wedge (on a wedge ray, the
 // segment would pass through the vertex that bounds it); the wedge is cut to each of the sides
 // a c and c b and the walk goes on across those that are diagonals while the wedge is not empty.
-// The dual graph of a simple polygon's triangulation is a tree, so every triangle is entered at
-// most once per source: O(triangles entered) per source, about the number of vertices seen,
-// instead of O(n) pairs times O(n) edges. All directions of one walk lie in the half-plane of
+// Without holes the dual graph of the triangulation is a tree, so every triangle is entered at
+// most once per source; with holes once per wedge of directions reaching it (the sides of a hole
+// split them). O(triangles entered) per source, about the number of vertices seen, instead of
+// O(n) pairs times O(n) edges. All directions of one walk lie in the half-plane of
 // directions beyond the first side, so "further counter-clockwise" is one orientation.
 // Predicates: grid orientations (exact in __int128).
-// Only for rings without bridges or repeated points (the swept triangulation needs distinct
-// points); otherwise the caller tests every pair.
+// Bridged rings (holes, footnote 4): the walk runs on the polygon's own rings, recovered from
+// the ring (its edges walked both ways are the bridges), and a pair seen there is kept when no
+// bridge meets the open segment and the direction lies strictly inside the corner at a position
+// of each end (a bridge end has two positions, one per side of the bridge): O(bridges) per pair
+// seen. Where rings touch (a point with two outgoing ring edges) the caller tests every pair.
 #include <algorithm>
 
 #include "decompose/decompose_internal.hpp"
@@ -97,23 +101,69 @@ class VisibilityWalk {
 
 bool visibility_table(const VertexRing& ring, bool reflex_only, std::vector<unsigned char>& valid) {
   const std::size_t n = ring.size();
-  if (ring.bridges != 0 || n < 4) return false;
+  if (n < 4) return false;
+  // The vertices (distinct points) and their positions; a bridge end has two.
+  std::vector<std::size_t> by_point(n);
+  for (std::size_t i = 0; i < n; ++i) by_point[i] = i;
+  std::sort(by_point.begin(), by_point.end(), [&](std::size_t a, std::size_t b) { return ring.points[a] < ring.points[b]; });
+  std::vector<std::size_t> vertex_of(n);
+  std::vector<std::vector<std::size_t>> positions;
   RingVertices rv;
-  rv.points = ring.points;
-  rv.next.resize(n);
-  rv.prev.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    rv.next[i] = ring.next(i);
-    rv.prev[i] = ring.prev(i);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = by_point[k];
+    if (k == 0 || ring.points[i] != ring.points[by_point[k - 1]]) {
+      rv.points.push_back(ring.points[i]);
+      positions.emplace_back();
+    }
+    vertex_of[i] = rv.points.size() - 1;
+    positions.back().push_back(i);
+  }
+  // Ring edges walked both ways are the bridges; the others are the rings of the polygon.
+  std::vector<VertexPair> edges(n);
+  for (std::size_t i = 0; i < n; ++i) edges[i] = {vertex_of[i], vertex_of[ring.next(i)]};
+  std::vector<VertexPair> sorted = edges;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t m = rv.points.size();
+  constexpr std::size_t kUnset = static_cast<std::size_t>(-1);
+  rv.next.assign(m, kUnset);
+  rv.prev.assign(m, kUnset);
+  std::vector<VertexPair> bridges;
+  for (const VertexPair& e : edges) {
+    if (std::binary_search(sorted.begin(), sorted.end(), VertexPair{e.second, e.first})) {
+      if (e.first < e.second) bridges.push_back(e);
+      continue;
+    }
+    if (rv.next[e.first] != kUnset || rv.prev[e.second] != kUnset) return false;  // rings touch there
+    rv.next[e.first] = e.second;
+    rv.prev[e.second] = e.first;
+  }
+  for (std::size_t v = 0; v < m; ++v) {
+    if (rv.next[v] == kUnset || rv.prev[v] == kUnset) return false;
   }
   const std::optional<std::vector<Triangle>> triangles = monotone_triangulation(rv);
-  if (!triangles) return false;  // repeated points (rings touching)
-  VisibilityWalk walk(ring.points, *triangles);
-  for (std::size_t v = 0; v < n; ++v) {
-    if (reflex_only && !ring.reflex[v]) continue;  // its pairs with reflex ends are found from them
+  if (!triangles) return false;  // rings touch
+
+  const std::vector<Point>& pts = rv.points;
+  VisibilityWalk walk(pts, *triangles);
+  std::vector<std::size_t> stamp(m, kUnset);
+  for (std::size_t v = 0; v < m; ++v) {
+    const std::vector<std::size_t>& pv = positions[v];
+    if (reflex_only && std::none_of(pv.begin(), pv.end(), [&](std::size_t i) { return ring.reflex[i]; })) continue;
     walk.from_source(v, [&](std::size_t w) {
-      if (w == ring.next(v) || w == ring.prev(v)) return;  // ring edges are not diagonals
-      valid[v * n + w] = valid[w * n + v] = 1;
+      if (stamp[w] == v) return;
+      stamp[w] = v;
+      // Seen inside the polygon; a bridge is boundary too.
+      for (const VertexPair& b : bridges) {
+        if (open_segment_meets(pts[v], pts[w], pts[b.first], pts[b.second])) return;
+      }
+      for (std::size_t i : pv) {
+        for (std::size_t j : positions[w]) {
+          if (j == ring.next(i) || i == ring.next(j)) continue;  // ring edges are not diagonals
+          if (reflex_only && !ring.reflex[i] && !ring.reflex[j]) continue;
+          if (!points_into_corner(ring, i, j) || !points_into_corner(ring, j, i)) continue;
+          valid[i * n + j] = valid[j * n + i] = 1;
+        }
+      }
     });
   }
   return true;

@@ -184,11 +184,13 @@ bool meets_open(const Point& a, const Point& b, const Point& c, const Point& d) 
   return o1 != o2 && o1 != Sign::Zero && o2 != Sign::Zero && o3 != o4 && o3 != Sign::Zero && o4 != Sign::Zero;
 }
 
-TEST(VisibilityTable, EqualsEveryPairTestedOnSimpleRings) {
+TEST(VisibilityTable, EqualsEveryPairTested) {
   using gen::Family;
   std::size_t compared = 0;
-  for (Family family : {Family::RandomSimple, Family::Star, Family::Comb, Family::Fork, Family::Knife, Family::CollinearComb}) {
+  for (Family family : {Family::RandomSimple, Family::Star, Family::Comb, Family::Fork, Family::Knife, Family::CollinearComb,
+                        Family::Holes, Family::StarHoles, Family::TouchingHoles}) {
     for (int size : {4, 8, 16, 30}) {
+      if (gen::has_holes(family) && size > 16) continue;
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         for (Coord scale : {Coord{12}, gen::kDefaultScale}) {
           const int arg = family == Family::RandomSimple ? size + 3 : size;
@@ -196,14 +198,13 @@ TEST(VisibilityTable, EqualsEveryPairTestedOnSimpleRings) {
           const gen::Case gc = gen::make_case(family, arg, seed, scale);
           SCOPED_TRACE(gc.describe());
           const std::vector<decompose_detail::VertexRing> rings = decompose_detail::make_vertex_rings(make_polygon(gc.rings));
-          ASSERT_EQ(rings.size(), 1u);
-          const decompose_detail::VertexRing& ring = rings[0];
+          for (const decompose_detail::VertexRing& ring : rings) {
           const std::size_t n = ring.size();
           for (bool reflex_only : {false, true}) {
             const decompose_detail::DiagonalTable table(ring, reflex_only);
             for (std::size_t i = 0; i < n; ++i) {
               for (std::size_t j = 0; j < n; ++j) {
-                bool expected = i != j && j != ring.next(i) && i != ring.next(j) &&
+                bool expected = ring.points[i] != ring.points[j] && j != ring.next(i) && i != ring.next(j) &&
                                 (!reflex_only || ring.reflex[i] || ring.reflex[j]) &&
                                 decompose_detail::points_into_corner(ring, i, j) &&
                                 decompose_detail::points_into_corner(ring, j, i);
@@ -214,6 +215,7 @@ TEST(VisibilityTable, EqualsEveryPairTestedOnSimpleRings) {
                 ++compared;
               }
             }
+          }
           }
         }
       }

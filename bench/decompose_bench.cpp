@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "msum/decompose.hpp"
 #include "msum/io.hpp"
@@ -86,10 +88,21 @@ void register_all() {
       }
     }
   }
-  // Large borders (scripts/experiments/data: the mainland rings of India, Norway and Chile, 858,
-  // 1063 and 510 vertices): BM_Decompose/<method>/border/<A3>.
+  // Large borders: the mainland rings of India, Norway and Chile (scripts/experiments/data, 858,
+  // 1063 and 510 vertices) as BM_Decompose/<method>/border/<A3>, and those of bench/data/borders
+  // (Russia 4114, China 2829, Canada 1693 vertices; with their holes 4907 / 85, 3026 / 35 and
+  // 2748 / 141) as BM_Decompose/<method>/border/<A3>-mainland and <A3>-holes.
+  std::vector<std::pair<std::string, std::string>> borders;  // (name, file)
   for (const char* country : {"IND", "NOR", "CHL"}) {
-    const std::string file = std::string(MSUM_SOURCE_DIR) + "/scripts/experiments/data/" + country + "-mainland.geojson";
+    borders.emplace_back(country, std::string(MSUM_SOURCE_DIR) + "/scripts/experiments/data/" + country + "-mainland.geojson");
+  }
+  for (const char* country : {"RUS", "CHN", "CAN"}) {
+    for (const char* part : {"-mainland", "-holes"}) {
+      borders.emplace_back(std::string(country) + part,
+                           std::string(MSUM_SOURCE_DIR) + "/bench/data/borders/" + country + part + ".geojson");
+    }
+  }
+  for (const auto& [label, file] : borders) {
     Result<ParsedInput> parsed = parse_polygon_file(file);
     if (!parsed) continue;
     Result<GridMapping> grid = choose_grid({&parsed.value()}, GridOptions{});
@@ -101,7 +114,7 @@ void register_all() {
                                   DecompositionMethod::GreedyConvex, DecompositionMethod::MinConvex,
                                   DecompositionMethod::Slab, DecompositionMethod::AngleBisector,
                                   DecompositionMethod::SmallSideAngleBisector}) {
-      const std::string name = "BM_Decompose/" + std::string(to_string(m)) + "/border/" + country;
+      const std::string name = "BM_Decompose/" + std::string(to_string(m)) + "/border/" + label;
       benchmark::RegisterBenchmark(name.c_str(), run_decompose, in, m)->Unit(benchmark::kMillisecond);
     }
   }

@@ -51,7 +51,9 @@
 // cost O(r_f) direction tests plus O(m) per visibility test (nearest first, until one passes);
 // check (3) costs one AB run of the face from scratch (O(r_f m)) the first time, then reuses the
 // run from before the chord, O(r_f) plus O(m) per AB chord that the eliminator changes (ab_run).
-// Small side finds all eliminators once (O(r^2) direction tests, O(n) per visibility test), then
+// Small side finds all eliminators once (O(r^2) direction tests; the visibility of all of them
+// at once by walking the polygon's swept triangulation, visibility_table.cpp, or where rings
+// touch O(n) per visibility test), then
 // per step scans them, recounting sides in the faces just cut: O(1) each with prefix sums over
 // the cycles, O(h) in a face with h holes after O(h m) to set up parity prefix sums.
 // Predicates: orientation, segments_intersect, on_segment, compare_y (exact); shoot_ray.
@@ -59,6 +61,7 @@
 #include <cstdint>
 #include <map>
 
+#include "decompose/monotone.hpp"
 #include "decompose/steiner_faces.hpp"
 
 namespace msum::decompose_detail {
@@ -117,12 +120,16 @@ Outcome take_eliminator(FaceSet& faces, std::size_t k) {
 
 class SmallSide {
  public:
-  explicit SmallSide(FaceSet& faces, std::size_t corner_count) : faces_(faces) {
+  // `visible`: the reflex vertex pairs that see each other in the polygon (visibility_table.cpp),
+  // which is clear_segment on the initial faces; without it (touching rings) clear_segment.
+  SmallSide(FaceSet& faces, std::size_t corner_count, const std::optional<std::vector<std::pair<Point, Point>>>& visible)
+      : faces_(faces) {
     for (std::size_t k = 0; k < corner_count; ++k) {
       if (!faces_.where(k)) continue;
       for (const Eliminator& e : eliminators_from(faces_, k)) {
         if (e.kw < e.kv) continue;  // each pair once
-        if (clear_segment(faces_.face(faces_.where(k)->face), e.v, e.w)) entries_.push_back({e});
+        const bool clear = visible ? sees(*visible, e.v, e.w) : clear_segment(faces_.face(faces_.where(k)->face), e.v, e.w);
+        if (clear) entries_.push_back({e});
       }
     }
   }
@@ -150,6 +157,11 @@ class SmallSide {
     std::size_t face = static_cast<std::size_t>(-1);  // the face `side` was counted in
     std::size_t side = 0;
   };
+
+  static bool sees(const std::vector<std::pair<Point, Point>>& visible, const RatPoint& v, const RatPoint& w) {
+    const Point a = v.to_point(), b = w.to_point();
+    return std::binary_search(visible.begin(), visible.end(), std::make_pair(std::min(a, b), std::max(a, b)));
+  }
 
   static bool better(const Entry& a, const Entry& b) {
     if (a.side != b.side) return a.side < b.side;
@@ -316,7 +328,7 @@ MethodOutput small_side_angle_bisector(const PolygonWithHoles& polygon) {
   const Boundary boundary = make_boundary(polygon);
   const InputCorners corners(boundary);
   FaceSet faces(corners, initial_faces(boundary));
-  SmallSide(faces, corners.size()).run();
+  SmallSide(faces, corners.size(), visible_reflex_pairs(polygon)).run();
   return faces.finish_with_ab();
 }
 

@@ -59,6 +59,11 @@ VertexPieces hertel_mehlhorn_of_triangles(const RingVertices& rings, const std::
 /// each source (visibility_table.cpp). False, leaving `valid` untouched, where rings touch.
 bool visibility_table(const VertexRing& ring, bool reflex_only, std::vector<unsigned char>& valid);
 
+/// The pairs of reflex vertices (each pair lexicographically ordered, sorted) whose open segment
+/// lies in the open interior of the polygon, by the same walk (visibility_table.cpp); nothing
+/// where rings touch. For the eliminators of the small-side AB, which start on the whole polygon.
+std::optional<std::vector<std::pair<Point, Point>>> visible_reflex_pairs(const PolygonWithHoles& polygon);
+
 /// naive-triangulation (false) or hertel-mehlhorn (true) on the swept triangulation
 /// (swept_methods.cpp); nothing when rings touch.
 std::optional<MethodOutput> swept_decomposition(const PolygonWithHoles& polygon, bool hertel_mehlhorn);

@@ -169,4 +169,28 @@ bool visibility_table(const VertexRing& ring, bool reflex_only, std::vector<unsi
   return true;
 }
 
+std::optional<std::vector<std::pair<Point, Point>>> visible_reflex_pairs(const PolygonWithHoles& polygon) {
+  const RingVertices rv = ring_vertices(polygon);
+  const std::optional<std::vector<Triangle>> triangles = monotone_triangulation(rv);
+  if (!triangles) return std::nullopt;  // rings touch
+  const std::size_t m = rv.size();
+  std::vector<char> reflex(m);
+  for (std::size_t v = 0; v < m; ++v) {
+    reflex[v] = orientation(rv.points[rv.prev[v]], rv.points[v], rv.points[rv.next[v]]) == Sign::Negative;
+  }
+  VisibilityWalk walk(rv.points, *triangles);
+  std::vector<std::pair<Point, Point>> out;
+  for (std::size_t v = 0; v < m; ++v) {
+    if (!reflex[v]) continue;
+    walk.from_source(v, [&](std::size_t w) {
+      if (w > v && reflex[w] && w != rv.next[v] && w != rv.prev[v]) {
+        out.emplace_back(std::min(rv.points[v], rv.points[w]), std::max(rv.points[v], rv.points[w]));
+      }
+    });
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace msum::decompose_detail

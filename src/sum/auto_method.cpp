@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `--method auto`: reduced convolution unless its arrangement is predicted to cost more than a
-// small-side angle-bisector decomposition (a cost model fitted on bench/auto_corpus.py).
+// small-side angle-bisector or Hertel-Mehlhorn decomposition (a cost model fitted on bench/auto_corpus.py).
 #include <algorithm>
 #include <cmath>
 
@@ -80,16 +80,23 @@ AutoChoice choose_method(const PolygonSet& p, const PolygonSet& q) {
   if (c.segments.size() < kFewSegments) return c;
   c.crossings = estimated_crossings(c.segments);
   // Costs in microseconds, fitted on bench/auto_corpus.py (docs/benchmarks.md, "auto"): the
-  // arrangement costs ~0.6 per segment and ~2.2 per crossing; the decomposition ~0.12 n^2 per
-  // operand, and its union ~1.6 per edge of the convex sums, with about 0.7 r + 1 + h pieces per
-  // set (r reflex vertices, h holes; small-side chords often resolve two reflex vertices).
+  // arrangement costs ~0.6 per segment and ~2.2 per crossing; the small-side decomposition
+  // ~0.12 n^2 per operand, and its union ~1.6 per edge of the convex sums, with about 0.7 r + 1 + h
+  // pieces per set (r reflex vertices, h holes; small-side chords often resolve two reflex
+  // vertices). Hertel-Mehlhorn on the swept triangulation costs ~6 n per operand and gives about
+  // 1.1 r + 1 pieces (msum_decompose_bench's borders, docs/benchmarks.md, issue 8 item 6): on
+  // large operands the small side's quadratic decomposition would dominate the sum, so the
+  // cheaper of the two decompositions (with its union) is the one compared.
   const Shape sp = shape_of(p), sq = shape_of(q);
-  auto pieces = [](const Shape& s) { return 0.7 * static_cast<double>(s.reflex) + 1 + static_cast<double>(s.holes); };
-  const double pp = pieces(sp), pq = pieces(sq);
   const double m = static_cast<double>(sp.vertices), n = static_cast<double>(sq.vertices);
-  const double sum_edges = pq * (m + 2 * pp) + pp * (n + 2 * pq);
+  auto union_cost = [&](double pp, double pq) { return 1.6 * (pq * (m + 2 * pp) + pp * (n + 2 * pq)); };
+  auto small_side = [](const Shape& s) { return 0.7 * static_cast<double>(s.reflex) + 1 + static_cast<double>(s.holes); };
+  auto hertel_mehlhorn = [](const Shape& s) { return 1.1 * static_cast<double>(s.reflex) + 1; };
+  const double by_small_side = 0.12 * (m * m + n * n) + union_cost(small_side(sp), small_side(sq));
+  const double by_hertel_mehlhorn = 6 * (m + n) + union_cost(hertel_mehlhorn(sp), hertel_mehlhorn(sq));
   c.convolution_cost = 0.6 * k + 2.2 * c.crossings;
-  c.decomposition_cost = 0.12 * (m * m + n * n) + 1.6 * sum_edges;
+  c.decomposition_cost = std::min(by_small_side, by_hertel_mehlhorn);
+  if (by_hertel_mehlhorn < by_small_side) c.decomposition = DecompositionMethod::HertelMehlhorn;
   if (c.convolution_cost > c.decomposition_cost) {
     c.method = SumMethod::Decomposition;
     c.segments = {};

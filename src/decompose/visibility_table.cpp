@@ -62,38 +62,50 @@ class VisibilityWalk {
       const std::size_t a = to(h), b = to(next(h));
       seen(a);
       seen(b);
-      walk(next(h), a, b, seen);
+      pending_.push_back({next(h), a, b});
+    }
+    // An explicit stack: a walk along a long corridor crosses O(n) sides in a row.
+    while (!pending_.empty()) {
+      const Crossing x = pending_.back();
+      pending_.pop_back();
+      cross(x, seen);
     }
   }
 
  private:
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  // Cross the side h = p -> q (p to the right seen from v) within the open wedge from ray v r
+  // counter-clockwise to ray v l.
+  struct Crossing {
+    std::size_t h, r, l;
+  };
+
   std::size_t from(std::size_t h) const { return tri_[h / 3][h % 3]; }
   std::size_t to(std::size_t h) const { return tri_[h / 3][(h % 3 + 1) % 3]; }
   std::size_t next(std::size_t h) const { return h / 3 * 3 + (h % 3 + 1) % 3; }
   Sign turn(std::size_t x, std::size_t y) const { return orientation(pts_[v_], pts_[x], pts_[y]); }
 
-  // Cross the side h = p -> q (p to the right seen from v) within the open wedge from ray v r
-  // counter-clockwise to ray v l.
   template <class Seen>
-  void walk(std::size_t h, std::size_t r, std::size_t l, Seen& seen) {
-    const std::size_t t = across_[h];
+  void cross(const Crossing& x, Seen& seen) {
+    const std::size_t t = across_[x.h];
     if (t == kNone) return;  // a ring edge
     detail::budget_tick();
+    const std::size_t r = x.r, l = x.l;
     // t = q -> p in the triangle (q, p, c).
     const std::size_t p = to(t), c = to(next(t)), q = from(t);
     if (turn(r, c) == Sign::Positive && turn(c, l) == Sign::Positive) seen(c);
     // Side p -> c: the wedge from max(r, p) to min(l, c); side c -> q: from max(r, c) to min(l, q).
     const std::size_t r1 = turn(r, p) == Sign::Positive ? p : r, l1 = turn(l, c) == Sign::Positive ? l : c;
-    if (turn(r1, l1) == Sign::Positive) walk(next(t), r1, l1, seen);  // p -> c
+    if (turn(r1, l1) == Sign::Positive) pending_.push_back({next(t), r1, l1});  // p -> c
     const std::size_t r2 = turn(r, c) == Sign::Positive ? c : r, l2 = turn(l, q) == Sign::Positive ? l : q;
-    if (turn(r2, l2) == Sign::Positive) walk(next(next(t)), r2, l2, seen);  // c -> q
+    if (turn(r2, l2) == Sign::Positive) pending_.push_back({next(next(t)), r2, l2});  // c -> q
   }
 
   const std::vector<Point>& pts_;
   const std::vector<Triangle>& tri_;
   std::vector<std::size_t> across_;
   std::vector<std::vector<std::size_t>> around_;
+  std::vector<Crossing> pending_;
   std::size_t v_ = 0;
 };
 

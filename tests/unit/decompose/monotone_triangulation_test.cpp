@@ -192,9 +192,11 @@ TEST(VisibilityTable, EqualsEveryPairTested) {
     for (int size : {4, 8, 16, 30}) {
       if (gen::has_holes(family) && size > 16) continue;
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-        for (Coord scale : {Coord{12}, gen::kDefaultScale}) {
+        for (Coord scale : {Coord{12}, Coord{40}, gen::kDefaultScale}) {
           const int arg = family == Family::RandomSimple ? size + 3 : size;
-          if (scale == 12 && (family != Family::RandomSimple || size > 8)) continue;  // small grids: random only
+          // Small grids (many equal y, collinear triples): random polygons at 12, holes at 40.
+          if (scale == 12 && (family != Family::RandomSimple || size > 8)) continue;
+          if (scale == 40 && (family != Family::Holes && family != Family::StarHoles)) continue;
           const gen::Case gc = gen::make_case(family, arg, seed, scale);
           SCOPED_TRACE(gc.describe());
           const std::vector<decompose_detail::VertexRing> rings = decompose_detail::make_vertex_rings(make_polygon(gc.rings));

@@ -98,6 +98,15 @@ TEST(MonotoneTriangulation, SeededFamilies) {
   }
 }
 
+TEST(MonotoneTriangulation, LargePolygons) {
+  // Counts, areas and Hertel-Mehlhorn's bound at sizes where a quadratic step would show (the
+  // tiling oracle is quadratic itself, so it is left out here).
+  constexpr Coord kScale = gen::kLargeScale;
+  const gen::Case cases[] = {gen::make_case(gen::Family::RandomSimple, 3000, 1, kScale), gen::make_case(gen::Family::Star, 1500, 2, kScale),
+                             gen::make_case(gen::Family::Comb, 500, 3, kScale), gen::make_case(gen::Family::StarHoles, 100, 4, kScale)};
+  for (const gen::Case& gc : cases) expect_triangulation(make_polygon(gc.rings), gc.describe(), false);
+}
+
 TEST(MonotoneTriangulation, SmallGridsWithEqualYAndCollinearRuns) {
   // Random star-shaped polygons rounded onto tiny grids: many vertices share a y, many are
   // collinear, edges are horizontal. Holes: a polygon with holes on a coarse grid.

@@ -91,7 +91,7 @@ def main():
         print(__doc__, file=sys.stderr)
         return 2
     msum = args.pop(0)
-    repeat, out, quick, pairs_out = "3", "auto_corpus.csv", False, None
+    repeat, out, quick, pairs_out = "3", "build/auto_corpus.csv", False, None
     if msum == "--pairs-out":
         pairs_out = args.pop(0)
     while args:

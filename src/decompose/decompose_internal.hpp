@@ -4,14 +4,24 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "msum/decompose.hpp"
+#include "msum/error.hpp"
 #include "msum/kernel_metrics.hpp"
 #include "msum/polygon.hpp"
 
 namespace msum::decompose_detail {
+
+/// An error of a decomposition call (no file, ring or vertex: the caller names them).
+inline Error make_error(ErrorCode code, std::string message) {
+  Error e;
+  e.code = code;
+  e.message = std::move(message);
+  return e;
+}
 
 /// A closed segment with exact endpoints. Boundary segments are directed with the region on
 /// their left; chords have the region on both sides.

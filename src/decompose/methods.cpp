@@ -58,12 +58,7 @@ std::string known_names() {
   return names;
 }
 
-Error make_error(ErrorCode code, std::string message) {
-  Error e;
-  e.code = code;
-  e.message = std::move(message);
-  return e;
-}
+using decompose_detail::make_error;
 
 }  // namespace
 

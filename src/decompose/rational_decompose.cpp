@@ -11,6 +11,7 @@
 #include <cmath>
 #include <string>
 
+#include "decompose/decompose_internal.hpp"
 #include "decompose/rational_slab.hpp"
 #include "msum/decompose.hpp"
 #include "msum/error.hpp"
@@ -64,23 +65,16 @@ double perimeter(const RatRing& ring) {
 
 bool lex_less(const RatPoint& a, const RatPoint& b) { return compare_xy(a, b) == Sign::Negative; }
 
-Error refusal(ErrorCode code, std::string message) {
-  Error e;
-  e.code = code;
-  e.message = std::move(message);
-  return e;
-}
-
 }  // namespace
 
 Result<Decomposition> decompose_rational(const RatPolygonSet& set, const DecompositionOptions& options) {
   if (options.method != DecompositionMethod::Slab) {
-    return refusal(ErrorCode::OutOfRange,
+    return decompose_detail::make_error(ErrorCode::OutOfRange,
                  "the coordinates fit no integer grid, and the " + std::string(to_string(options.method)) +
                      " decomposition runs on a grid only; --method slab decomposes them exactly on the rational path");
   }
   if (options.direction.x == 0 && options.direction.y == 0) {
-    return refusal(ErrorCode::Unsupported, "the slab direction must be a non-zero vector");
+    return decompose_detail::make_error(ErrorCode::Unsupported, "the slab direction must be a non-zero vector");
   }
   const auto t0 = std::chrono::steady_clock::now();
   const Similarity m(options.direction);

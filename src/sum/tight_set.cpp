@@ -25,10 +25,19 @@ namespace msum {
 
 namespace {
 
-// Uniform grid over the pieces' boxes, to find the pieces that may contain a point.
-class PieceGrid {
+// A convex piece strictly contains z.
+bool strictly_inside(const ConvexPiece& p, const RatPoint& z) {
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (orientation(p[k], p[(k + 1) % p.size()], z) != Sign::Positive) return false;
+  }
+  return true;
+}
+
+// A uniform grid of about n cells over n boxes (widened past the doubles' error); each cell lists
+// the boxes that meet it, largest first (most queried points lie in some piece: big ones first).
+class BoxGrid {
  public:
-  explicit PieceGrid(const std::vector<ConvexPiece>& pieces) : pieces_(pieces) {
+  explicit BoxGrid(const std::vector<ConvexPiece>& pieces) {
     for (const ConvexPiece& p : pieces) {
       boxes_.push_back(detail::box_of(p));
       all_.add(p);
@@ -36,49 +45,83 @@ class PieceGrid {
     all_ = all_.widened();
     n_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(pieces.size()))));
     cells_.resize(n_ * n_);
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      const auto [x0, y0] = cell(boxes_[i].xlo, boxes_[i].ylo);
-      const auto [x1, y1] = cell(boxes_[i].xhi, boxes_[i].yhi);
-      for (std::size_t x = x0; x <= x1; ++x)
-        for (std::size_t y = y0; y <= y1; ++y) cells_[x * n_ + y].push_back(i);
+    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+      for_cells(boxes_[i], [&](std::vector<std::size_t>& cell) { cell.push_back(i); });
     }
-    // Most queried points lie in some piece: try the pieces with the largest boxes first.
-    auto box_area = [&](std::size_t i) { return (boxes_[i].xhi - boxes_[i].xlo) * (boxes_[i].yhi - boxes_[i].ylo); };
+    auto area = [&](std::size_t i) { return (boxes_[i].xhi - boxes_[i].xlo) * (boxes_[i].yhi - boxes_[i].ylo); };
     for (std::vector<std::size_t>& cell : cells_) {
-      std::sort(cell.begin(), cell.end(), [&](std::size_t a, std::size_t b) { return box_area(a) > box_area(b); });
+      std::sort(cell.begin(), cell.end(), [&](std::size_t a, std::size_t b) { return area(a) > area(b); });
     }
+    seen_.assign(boxes_.size(), 0);
   }
 
-  /// True when z lies strictly inside some piece.
-  bool inside_some_piece(const RatPoint& z) const {
-    if (!all_.contains(z.fx(), z.fy())) return false;
-    const auto [x, y] = cell(z.fx(), z.fy());
-    for (std::size_t i : cells_[x * n_ + y]) {
-      if (!boxes_[i].contains(z.fx(), z.fy())) continue;
-      const ConvexPiece& p = pieces_[i];
-      bool inside = true;
-      for (std::size_t k = 0; k < p.size() && inside; ++k) {
-        inside = orientation(p[k], p[(k + 1) % p.size()], z) == Sign::Positive;
+  const detail::Box& box(std::size_t i) const { return boxes_[i]; }
+  const detail::Box& all() const { return all_; }
+
+  /// The boxes of the cell holding (x, y), largest first.
+  const std::vector<std::size_t>& at(double x, double y) const {
+    const auto [cx, cy] = cell(x, y);
+    return cells_[cx * n_ + cy];
+  }
+
+  /// Calls visit(i) once for every box i meeting `query` until it returns true; true if one did.
+  template <class Visit>
+  bool any_meeting(const detail::Box& query, Visit&& visit) {
+    if (query.disjoint(all_)) return false;
+    ++stamp_;
+    bool found = false;
+    for_cells(query, [&](std::vector<std::size_t>& cell) {
+      for (std::size_t i : cell) {
+        if (found || seen_[i] == stamp_) continue;  // met in an earlier cell of this query
+        seen_[i] = stamp_;
+        if (!query.disjoint(boxes_[i]) && visit(i)) found = true;
       }
-      if (inside) return true;
-    }
-    return false;
+    });
+    return found;
   }
 
  private:
   std::pair<std::size_t, std::size_t> cell(double x, double y) const {
     auto index = [&](double v, double lo, double hi) {
       const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
-      return std::min(n_ - 1, static_cast<std::size_t>(std::max(0.0, t) * static_cast<double>(n_)));
+      return std::min(n_ - 1, static_cast<std::size_t>(std::max(0.0, std::min(1.0, t)) * static_cast<double>(n_)));
     };
     return {index(x, all_.xlo, all_.xhi), index(y, all_.ylo, all_.yhi)};
   }
 
-  const std::vector<ConvexPiece>& pieces_;
+  template <class F>
+  void for_cells(const detail::Box& b, F&& f) {
+    const auto [x0, y0] = cell(b.xlo, b.ylo);
+    const auto [x1, y1] = cell(b.xhi, b.yhi);
+    for (std::size_t x = x0; x <= x1; ++x)
+      for (std::size_t y = y0; y <= y1; ++y) f(cells_[x * n_ + y]);
+  }
+
   std::vector<detail::Box> boxes_;
   detail::Box all_;
   std::size_t n_ = 1;
   std::vector<std::vector<std::size_t>> cells_;
+  std::vector<std::size_t> seen_;  // per box: the last query that met it
+  std::size_t stamp_ = 0;
+};
+
+// Finds the pieces that may contain a point through the grid of their boxes.
+class PieceGrid {
+ public:
+  explicit PieceGrid(const std::vector<ConvexPiece>& pieces) : pieces_(pieces), grid_(pieces) {}
+
+  /// True when z lies strictly inside some piece.
+  bool inside_some_piece(const RatPoint& z) const {
+    if (!grid_.all().contains(z.fx(), z.fy())) return false;
+    for (std::size_t i : grid_.at(z.fx(), z.fy())) {
+      if (grid_.box(i).contains(z.fx(), z.fy()) && strictly_inside(pieces_[i], z)) return true;
+    }
+    return false;
+  }
+
+ private:
+  const std::vector<ConvexPiece>& pieces_;
+  BoxGrid grid_;
 };
 
 // The open sums int(P_i + Q_j) of two decompositions, made only where a query needs them: a
@@ -89,29 +132,12 @@ class PieceGrid {
 // the |P| |Q| sums that PieceGrid would need.
 class PairSums {
  public:
-  PairSums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq) : pp_(pp), pq_(pq) {
+  PairSums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq) : pp_(pp), pq_(pq), grid_q_(pq) {
     for (const ConvexPiece& p : pp) bp_.push_back(detail::box_of(p));
-    for (const ConvexPiece& q : pq) {
-      bq_.push_back(detail::box_of(q));
-      all_q_.add(q);
-    }
-    all_q_ = all_q_.widened();
     order_p_.resize(pp.size());
     for (std::size_t i = 0; i < pp.size(); ++i) order_p_[i] = i;
     auto area = [](const detail::Box& b) { return (b.xhi - b.xlo) * (b.yhi - b.ylo); };
     std::sort(order_p_.begin(), order_p_.end(), [&](std::size_t a, std::size_t b) { return area(bp_[a]) > area(bp_[b]); });
-    n_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(pq.size()))));
-    cells_.resize(n_ * n_);
-    for (std::size_t j = 0; j < pq.size(); ++j) {
-      const auto [x0, y0] = cell(bq_[j].xlo, bq_[j].ylo);
-      const auto [x1, y1] = cell(bq_[j].xhi, bq_[j].yhi);
-      for (std::size_t x = x0; x <= x1; ++x)
-        for (std::size_t y = y0; y <= y1; ++y) cells_[x * n_ + y].push_back(j);
-    }
-    for (std::vector<std::size_t>& c : cells_) {
-      std::sort(c.begin(), c.end(), [&](std::size_t a, std::size_t b) { return area(bq_[a]) > area(bq_[b]); });
-    }
-    seen_.assign(pq.size(), SIZE_MAX);
   }
 
   /// True when z lies strictly inside some P_i + Q_j.
@@ -123,35 +149,17 @@ class PairSums {
     for (std::size_t i : order_p_) {
       const detail::Box& b = bp_[i];
       const detail::Box near = detail::Box{x - b.xhi, x - b.xlo, y - b.yhi, y - b.ylo}.widened();
-      if (near.disjoint(all_q_)) continue;
-      ++query_;
-      const auto [x0, y0] = cell(near.xlo, near.ylo);
-      const auto [x1, y1] = cell(near.xhi, near.yhi);
-      for (std::size_t cx = x0; cx <= x1; ++cx) {
-        for (std::size_t cy = y0; cy <= y1; ++cy) {
-          for (std::size_t j : cells_[cx * n_ + cy]) {
-            if (seen_[j] == query_) continue;  // met in an earlier cell of this query
-            seen_[j] = query_;
-            if (near.disjoint(bq_[j])) continue;
-            if (strictly_inside(sum(i, j), z)) {
-              last_ = made_.find(key(i, j));
-              return true;
-            }
-          }
-        }
-      }
+      const bool hit = grid_q_.any_meeting(near, [&](std::size_t j) {
+        if (!strictly_inside(sum(i, j), z)) return false;
+        last_ = made_.find(key(i, j));
+        return true;
+      });
+      if (hit) return true;
     }
     return false;
   }
 
  private:
-  static bool strictly_inside(const ConvexPiece& p, const RatPoint& z) {
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      if (orientation(p[k], p[(k + 1) % p.size()], z) != Sign::Positive) return false;
-    }
-    return true;
-  }
-
   std::uint64_t key(std::size_t i, std::size_t j) const { return static_cast<std::uint64_t>(i) * pq_.size() + j; }
 
   const ConvexPiece& sum(std::size_t i, std::size_t j) {
@@ -163,23 +171,11 @@ class PairSums {
     return it->second;
   }
 
-  std::pair<std::size_t, std::size_t> cell(double x, double y) const {
-    auto index = [&](double v, double lo, double hi) {
-      const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
-      return std::min(n_ - 1, static_cast<std::size_t>(std::max(0.0, std::min(1.0, t)) * static_cast<double>(n_)));
-    };
-    return {index(x, all_q_.xlo, all_q_.xhi), index(y, all_q_.ylo, all_q_.yhi)};
-  }
-
   const std::vector<ConvexPiece>& pp_;
   const std::vector<ConvexPiece>& pq_;
-  std::vector<detail::Box> bp_, bq_;
-  detail::Box all_q_;
+  std::vector<detail::Box> bp_;
+  BoxGrid grid_q_;
   std::vector<std::size_t> order_p_;
-  std::size_t n_ = 1;
-  std::vector<std::vector<std::size_t>> cells_;
-  std::vector<std::size_t> seen_;  // per Q piece: the last query that visited it
-  std::size_t query_ = 0;
   std::unordered_map<std::uint64_t, ConvexPiece> made_;
   std::unordered_map<std::uint64_t, ConvexPiece>::const_iterator last_ = made_.end();
 };

@@ -323,4 +323,10 @@ std::vector<oracle::QPoint> probe_points(const std::vector<RatPolygonWithHoles>&
   return out;
 }
 
+RatPolygonSet rat_set(const PolygonSet& set) {
+  RatPolygonSet out;
+  for (const PolygonWithHoles& p : set.polygons()) out.push_back(to_rat(p));
+  return out;
+}
+
 }  // namespace msum::prop

@@ -32,6 +32,9 @@ Operand operand_from_rings(const Operand& like, std::vector<Ring> rings);
 /// it; a set is the union of its polygons).
 Operand with_shifted_copy(const Operand& o, Point shift);
 
+/// The set as exact rational polygons (for the rational-path entry points).
+RatPolygonSet rat_set(const PolygonSet& set);
+
 /// A pair of operands to sum, with a one-line description for SCOPED_TRACE.
 struct CasePair {
   Operand p, q;

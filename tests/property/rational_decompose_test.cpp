@@ -16,12 +16,6 @@
 namespace msum::prop {
 namespace {
 
-RatPolygonSet rat(const PolygonSet& set) {
-  RatPolygonSet out;
-  for (const PolygonWithHoles& p : set.polygons()) out.push_back(to_rat(p));
-  return out;
-}
-
 // Pieces as a sorted list of canonical rings (collinear vertices dropped): the same subdivision
 // gives the same list whichever Steiner vertices a piece carries on its sides.
 // Each piece is written "x y, x y, ...; " so that a failure prints readable exact coordinates.
@@ -76,10 +70,10 @@ TEST(PropertyRationalDecompose, SameSlabPiecesAsTheGridInEveryDirection) {
         options.direction = d;
         Result<Decomposition> grid = decompose(o.set, options);
         ASSERT_TRUE(grid.ok()) << grid.error().describe();
-        Result<Decomposition> exact = decompose_rational(rat(o.set), options);
+        Result<Decomposition> exact = decompose_rational(rat_set(o.set), options);
         ASSERT_TRUE(exact.ok()) << exact.error().describe();
         if (family == gen::Family::TouchingHoles) {
-          expect_convex_decomposition(exact.value().pieces, rat(o.set));
+          expect_convex_decomposition(exact.value().pieces, rat_set(o.set));
           EXPECT_GE(exact.value().metrics.pieces, grid.value().metrics.pieces);
         } else {
           EXPECT_EQ(canonical(exact.value().pieces), canonical(grid.value().pieces));
@@ -101,7 +95,7 @@ TEST(PropertyRationalDecompose, OffTheGridThePiecesAreTheGridPiecesScaled) {
     options.method = DecompositionMethod::Slab;
     Result<Decomposition> grid = decompose(o.set, options);
     ASSERT_TRUE(grid.ok());
-    Result<Decomposition> exact = decompose_rational(divided(rat(o.set), 7), options);
+    Result<Decomposition> exact = decompose_rational(divided(rat_set(o.set), 7), options);
     ASSERT_TRUE(exact.ok()) << exact.error().describe();
     std::vector<ConvexPiece> expected = grid.value().pieces;
     for (ConvexPiece& piece : expected) {
@@ -116,7 +110,7 @@ TEST(PropertyRationalDecompose, OtherMethodsAreOutOfRange) {
   for (DecompositionMethod m : {DecompositionMethod::AngleBisector, DecompositionMethod::NaiveTriangulation}) {
     DecompositionOptions options;
     options.method = m;
-    Result<Decomposition> r = decompose_rational(rat(o.set), options);
+    Result<Decomposition> r = decompose_rational(rat_set(o.set), options);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().code, ErrorCode::OutOfRange);
     EXPECT_NE(r.error().message.find("--method slab"), std::string::npos) << r.error().message;

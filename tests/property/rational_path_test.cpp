@@ -12,12 +12,6 @@
 namespace msum::prop {
 namespace {
 
-RatPolygonSet rat(const PolygonSet& set) {
-  RatPolygonSet out;
-  for (const PolygonWithHoles& p : set.polygons()) out.push_back(to_rat(p));
-  return out;
-}
-
 void check_paths_agree(const std::vector<CasePair>& pairs, bool tight) {
   for (const CasePair& pair : pairs) {
     SCOPED_TRACE(pair.describe());
@@ -27,7 +21,7 @@ void check_paths_agree(const std::vector<CasePair>& pairs, bool tight) {
     ASSERT_TRUE(grid.ok()) << grid.error().describe();
     SumOptions slow = fast;
     slow.force_rational = true;
-    Result<SumResult> exact = minkowski_sum(rat(pair.p.set), rat(pair.q.set), slow);
+    Result<SumResult> exact = minkowski_sum(rat_set(pair.p.set), rat_set(pair.q.set), slow);
     ASSERT_TRUE(exact.ok()) << exact.error().describe();
     EXPECT_EQ(exact.value().stats.path, SumPath::Rational);
     expect_same(exact.value().polygons, grid.value().polygons, "rational path", "grid path");
@@ -65,7 +59,7 @@ TEST(PropertyRationalPath, TranslationChangesNoResult) {
     const SumResult reference = minkowski_sum(pair.p.set, pair.q.set, o).take();
     const RatPoint a(mpq_class("3000000000"), mpq_class("-4000000007"));
     const RatPoint b(mpq_class("-1/2"), mpq_class("9000000000001"));
-    Result<SumResult> moved = minkowski_sum(translated(rat(pair.p.set), a), translated(rat(pair.q.set), b), o);
+    Result<SumResult> moved = minkowski_sum(translated(rat_set(pair.p.set), a), translated(rat_set(pair.q.set), b), o);
     ASSERT_TRUE(moved.ok()) << moved.error().describe();
     EXPECT_EQ(moved.value().stats.path, SumPath::Grid);
     expect_same(moved.value().polygons, translated(reference.polygons, a + b), "translated inputs", "translated sum");
@@ -94,7 +88,7 @@ TEST(PropertyRationalPath, MapInputsTranslatesAndMapsBack) {
       }
       return in;
     };
-    const ParsedInput pa = parsed(translated(rat(pair.p.set), a)), pb = parsed(translated(rat(pair.q.set), b));
+    const ParsedInput pa = parsed(translated(rat_set(pair.p.set), a)), pb = parsed(translated(rat_set(pair.q.set), b));
     InputMappingOptions mo;
     const InputMapping m = map_inputs({&pa, &pb}, mo).take();
     EXPECT_EQ(m.path, SumPath::Grid);
@@ -105,7 +99,7 @@ TEST(PropertyRationalPath, MapInputsTranslatesAndMapsBack) {
     mo.common_offset = true;
     const InputMapping common = map_inputs({&pa, &pb}, mo).take();
     const BooleanResult u = boolean_inputs(common, BooleanOp::Union);
-    const BooleanResult direct = boolean_operation(translated(rat(pair.p.set), a), translated(rat(pair.q.set), b),
+    const BooleanResult direct = boolean_operation(translated(rat_set(pair.p.set), a), translated(rat_set(pair.q.set), b),
                                                    BooleanOp::Union);
     EXPECT_EQ(u.polygons, direct.polygons);
   }

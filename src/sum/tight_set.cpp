@@ -148,7 +148,11 @@ class PairSums {
     const double x = z.fx(), y = z.fy();
     for (std::size_t i : order_p_) {
       const detail::Box& b = bp_[i];
-      const detail::Box near = detail::Box{x - b.xhi, x - b.xlo, y - b.yhi, y - b.ylo}.widened();
+      // z - box(P_i), widened past the rounding of the subtractions (relative to their operands,
+      // not to the result) and of z's own approximation.
+      const double mx = (std::fabs(x) + std::fabs(b.xlo) + std::fabs(b.xhi)) * 0x1p-40 + 0x1p-1000;
+      const double my = (std::fabs(y) + std::fabs(b.ylo) + std::fabs(b.yhi)) * 0x1p-40 + 0x1p-1000;
+      const detail::Box near{x - b.xhi - mx, x - b.xlo + mx, y - b.yhi - my, y - b.ylo + my};
       const bool hit = grid_q_.any_meeting(near, [&](std::size_t j) {
         if (!strictly_inside(sum(i, j), z)) return false;
         last_ = made_.find(key(i, j));

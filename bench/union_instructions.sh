@@ -4,7 +4,8 @@
 # does not change, for comparing union engines on a busy machine.
 #
 # Usage: bench/union_instructions.sh OLD_MSUM NEW_MSUM [--union NAME]
-# Runs `msum bench A B --repeat 1` under valgrind --tool=callgrind, collecting only inside union_divide_conquer,
+# Runs `msum bench A B --method decomposition --repeat 1` (auto would run the reduced convolution on
+# most pairs, which has no union stage) under valgrind --tool=callgrind, collecting only inside union_divide_conquer,
 # union_incremental and union_of_convex, on CGAL's bench pairs and three more (the README's examples and a border).
 # Prints a markdown table of millions of instructions and OLD / NEW. Needs valgrind (Debian package).
 set -euo pipefail
@@ -23,9 +24,11 @@ trap 'rm -rf "$tmp"' EXIT
 instructions() {  # MSUM A B [args]: millions of instructions in the union stage
   local m=$1
   shift
+  local method=()  # builds before --method (1929c74) always decompose
+  if "$m" bench --help 2>&1 | grep -q -- "--method"; then method=(--method decomposition); fi
   valgrind --tool=callgrind --callgrind-out-file="$tmp/cg.out" --toggle-collect='msum::union_divide_conquer*' \
     --toggle-collect='msum::union_incremental*' --toggle-collect='msum::union_of_convex*' \
-    "$m" bench "$@" --repeat 1 >/dev/null 2>"$tmp/cg.err"
+    "$m" bench "$@" "${method[@]}" --repeat 1 >/dev/null 2>"$tmp/cg.err"
   grep -o "Collected : [0-9]*" "$tmp/cg.err" | awk '{printf "%.1f", $3 / 1e6}'
 }
 

@@ -69,9 +69,10 @@ bool lex_less(const RatPoint& a, const RatPoint& b) { return compare_xy(a, b) ==
 
 Result<Decomposition> decompose_rational(const RatPolygonSet& set, const DecompositionOptions& options) {
   if (options.method != DecompositionMethod::Slab) {
-    return decompose_detail::make_error(ErrorCode::OutOfRange,
-                 "the coordinates fit no integer grid, and the " + std::string(to_string(options.method)) +
-                     " decomposition runs on a grid only; --method slab decomposes them exactly on the rational path");
+    return decompose_detail::make_error(
+        ErrorCode::OutOfRange, "the coordinates fit no integer grid, and the " + std::string(to_string(options.method)) +
+                                   " decomposition runs on a grid only; --method slab decomposes them exactly on the "
+                                   "rational path");
   }
   if (options.direction.x == 0 && options.direction.y == 0) {
     return decompose_detail::make_error(ErrorCode::Unsupported, "the slab direction must be a non-zero vector");

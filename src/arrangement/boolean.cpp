@@ -34,6 +34,9 @@ std::optional<BooleanOp> parse_boolean_op(std::string_view name) { return kBoole
 
 namespace {
 
+// Per face of the two-label map: in A, in B, in the result.
+constexpr std::uint8_t kA = 1, kB = 2, kIn = 4;
+
 bool apply(BooleanOp op, bool a, bool b) {
   switch (op) {
     case BooleanOp::Union: return a || b;
@@ -80,6 +83,24 @@ struct RingInput {
   }
 };
 
+// The points and segments of op applied to the closed sets that bound no face of the result:
+// an edge or vertex is in the closed A (B) when a face beside it is, so op holds there for the
+// closed sets while no result face touches it. `face` holds per face the bits kA, kB, kIn.
+PointsAndSegments degenerate_parts(const PlanarMap& map, const std::vector<std::uint8_t>& face, BooleanOp op) {
+  const auto& he = map.halfedges();
+  std::vector<std::uint8_t> vertex(map.vertices().size(), 0);
+  for (const auto& h : he) vertex[h.origin] |= face[h.face];
+  std::vector<char> edge_in(map.edge_count(), 0), vertex_in(map.vertices().size(), 0);
+  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
+    const std::uint8_t both = face[he[2 * e].face] | face[he[2 * e + 1].face];
+    edge_in[e] = !(both & kIn) && apply(op, both & kA, both & kB);
+  }
+  for (std::uint32_t v = 0; v < vertex_in.size(); ++v) {
+    vertex_in[v] = !(vertex[v] & kIn) && apply(op, vertex[v] & kA, vertex[v] & kB);
+  }
+  return map.points_and_segments(edge_in, vertex_in);
+}
+
 }  // namespace
 
 BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, BooleanOp op,
@@ -101,7 +122,6 @@ BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, 
 
   // Per face: bit 0 in A, bit 1 in B, bit 2 in the result; a vertex or edge gets the bits of the
   // faces around it (the closed sets A and B hold it when a face beside it is in them).
-  constexpr std::uint8_t kA = 1, kB = 2, kIn = 4;
   const std::size_t nf = map.faces().size();
   std::vector<std::uint8_t> face(nf);
   std::vector<char> in(nf);
@@ -113,18 +133,10 @@ BooleanResult boolean_operation(const RatPolygonSet& a, const RatPolygonSet& b, 
   BooleanResult result;
   result.polygons = map.region_polygons(in);
 
-  const auto& he = map.halfedges();
-  std::vector<std::uint8_t> vertex(map.vertices().size(), 0);
-  for (const auto& h : he) vertex[h.origin] |= face[h.face];
-  std::vector<char> edge_in(map.edge_count(), 0), vertex_in(map.vertices().size(), 0);
-  for (std::uint32_t e = 0; e < map.edge_count(); ++e) {
-    const std::uint8_t both = face[he[2 * e].face] | face[he[2 * e + 1].face];
-    edge_in[e] = !(both & kIn) && apply(op, both & kA, both & kB);
-  }
-  for (std::uint32_t v = 0; v < vertex_in.size(); ++v) {
-    vertex_in[v] = !(vertex[v] & kIn) && apply(op, vertex[v] & kA, vertex[v] & kB);
-  }
-  result.degenerate = map.points_and_segments(edge_in, vertex_in);
+  // Only an intersection can have lower-dimensional parts (boolean.hpp): A and B are regular
+  // closed sets, so a point of A u B, of A \ B (a point of A outside the closed B has interior
+  // points of A outside B nearby) or of A xor B lies in the closure of the result's interior.
+  if (op == BooleanOp::Intersection) result.degenerate = degenerate_parts(map, face, op);
 
   BooleanStats& s = result.stats;
   s.input_segments = input_segments;

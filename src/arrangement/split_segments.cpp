@@ -334,7 +334,6 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
   struct Piece {
     std::uint64_t key;  // (u << 32) | v
     std::uint32_t seg;  // index into segs
-    bool operator<(const Piece& o) const { return key != o.key ? key < o.key : seg < o.seg; }
   };
   std::vector<Piece> pieces;
   pieces.reserve(segs.size() + splits.size());
@@ -359,7 +358,9 @@ SplitResult split_segments(std::vector<RatPoint> pool, const std::vector<Indexed
   } else {
     std::vector<std::uint32_t>().swap(vertex_of);
   }
-  std::sort(pieces.begin(), pieces.end());
+  // Equal edges need only be adjacent (their counts add up, the support is the least input), so
+  // the key alone orders them.
+  std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.key < b.key; });
   out.edges.reserve(pieces.size());
   out.counts.reserve(pieces.size() * 2 * labels);
   std::vector<std::uint32_t> counts(2 * labels);

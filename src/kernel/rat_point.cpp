@@ -32,29 +32,19 @@ void set_int128(mpz_ptr z, Int128 v) {
   if (v < 0) mpz_neg(z, z);
 }
 
-int ctz128(UInt128 v) {
+int ctz(std::uint64_t v) { return __builtin_ctzll(v); }
+int ctz(UInt128 v) {
   const auto lo = static_cast<std::uint64_t>(v);
   return lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(static_cast<std::uint64_t>(v >> 64));
 }
 
-// Binary gcd of two non-zero magnitudes.
-UInt128 gcd128(UInt128 a, UInt128 b) {
-  const int shift = ctz128(a | b);
-  a >>= ctz128(a);
+// Binary gcd of two non-zero magnitudes (std::uint64_t or UInt128).
+template <class U>
+U binary_gcd(U a, U b) {
+  const int shift = ctz(a | b);
+  a >>= ctz(a);
   do {
-    b >>= ctz128(b);
-    if (a > b) std::swap(a, b);
-    b -= a;
-  } while (b != 0);
-  return a << shift;
-}
-
-// Binary gcd of two non-zero 64-bit magnitudes.
-std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
-  const int shift = __builtin_ctzll(a | b);
-  a >>= __builtin_ctzll(a);
-  do {
-    b >>= __builtin_ctzll(b);
+    b >>= ctz(b);
     if (a > b) std::swap(a, b);
     b -= a;
   } while (b != 0);
@@ -71,14 +61,13 @@ void set_reduced(mpq_class& q, Int128 num, Int128 den) {
     den = 1;
   } else if ((magnitude >> 63) == 0 && (static_cast<UInt128>(den) >> 63) == 0) {
     const auto m = static_cast<std::uint64_t>(magnitude), d = static_cast<std::uint64_t>(den);
-    const std::uint64_t g = gcd64(m, d);
+    const std::uint64_t g = binary_gcd(m, d);
     const auto reduced = static_cast<long>(m / g);
     mpz_set_si(mpq_numref(q.get_mpq_t()), num < 0 ? -reduced : reduced);
     mpz_set_ui(mpq_denref(q.get_mpq_t()), d / g);
     return;
   } else {
-    const auto g = static_cast<Int128>(gcd128(num < 0 ? -static_cast<UInt128>(num) : static_cast<UInt128>(num),
-                                              static_cast<UInt128>(den)));
+    const auto g = static_cast<Int128>(binary_gcd(magnitude, static_cast<UInt128>(den)));
     num /= g;
     den /= g;
   }

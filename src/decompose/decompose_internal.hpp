@@ -171,6 +171,8 @@ std::vector<RatRing> pieces_from_diagonals(const VertexRing& ring, const std::ve
 
 /// Degree metrics (degree_squares, max_degree) and chord_length of the decomposition graph.
 void add_graph_metrics(const PolygonWithHoles& polygon, const std::vector<RatRing>& pieces, DecompositionMetrics& metrics);
+/// A ring's perimeter in doubles (display only: chord_length is (pieces - boundary) / 2).
+double ring_perimeter(const RatRing& ring);
 
 /// Each vertex-only method returns its diagonals; the caller builds and checks the pieces.
 std::vector<Diagonal> naive_triangulation(const VertexRing& ring, const DiagonalTable& diagonals);

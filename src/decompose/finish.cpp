@@ -16,14 +16,6 @@ namespace msum::decompose_detail {
 
 namespace {
 
-std::size_t reflex_count(const Ring& ring) {
-  const std::size_t n = ring.size();
-  std::size_t r = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (orientation(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]) == Sign::Negative) ++r;
-  }
-  return r;
-}
 
 
 std::size_t steiner_count(const PolygonWithHoles& polygon, const std::vector<RatRing>& pieces) {

@@ -11,6 +11,18 @@
 namespace msum::decompose_detail {
 
 /// Ring vertices of the input with a right turn (interior angle above 180 degrees).
+/// Vertices of a ring (grid or rational) where it turns right: with outer rings counter-clockwise
+/// and holes clockwise, the corners whose interior angle exceeds 180 degrees.
+template <class RingT>
+std::size_t reflex_count(const RingT& ring) {
+  const std::size_t n = ring.size();
+  std::size_t r = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (orientation(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]) == Sign::Negative) ++r;
+  }
+  return r;
+}
+
 std::size_t reflex_vertex_count(const PolygonWithHoles& polygon);
 
 /// True when decompose() takes its convex shortcut: no holes and no reflex vertex.

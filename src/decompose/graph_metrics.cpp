@@ -21,13 +21,13 @@ namespace {
 
 double length(const RatPoint& a, const RatPoint& b) { return std::hypot(a.fx() - b.fx(), a.fy() - b.fy()); }
 
+}  // namespace
+
 double ring_perimeter(const RatRing& ring) {
   double total = 0;
   for (std::size_t i = 0; i < ring.size(); ++i) total += length(ring[i], ring[(i + 1) % ring.size()]);
   return total;
 }
-
-}  // namespace
 
 void add_graph_metrics(const PolygonWithHoles& polygon, const std::vector<RatRing>& pieces, DecompositionMetrics& metrics) {
   std::vector<RatRing> boundary;

@@ -8,10 +8,10 @@
 // in direction d. Every coordinate stays an exact rational.
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <string>
 
 #include "decompose/decompose_internal.hpp"
+#include "decompose/finish.hpp"
 #include "decompose/rational_slab.hpp"
 #include "msum/decompose.hpp"
 #include "msum/error.hpp"
@@ -43,26 +43,6 @@ struct Similarity {
 
 bool horizontal(const Point& d) { return d.y == 0 && d.x > 0; }
 
-// Ring corners with an interior angle above 180 degrees (outer rings counter-clockwise, holes
-// clockwise: a right turn either way).
-std::size_t reflex_corners(const RatRing& ring) {
-  std::size_t count = 0;
-  const std::size_t n = ring.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    count += orientation(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]) == Sign::Negative;
-  }
-  return count;
-}
-
-double perimeter(const RatRing& ring) {
-  double total = 0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const RatPoint &a = ring[i], &b = ring[(i + 1) % ring.size()];
-    total += std::hypot(b.fx() - a.fx(), b.fy() - a.fy());
-  }
-  return total;
-}
-
 bool lex_less(const RatPoint& a, const RatPoint& b) { return compare_xy(a, b) == Sign::Negative; }
 
 }  // namespace
@@ -92,19 +72,19 @@ Result<Decomposition> decompose_rational(const RatPolygonSet& set, const Decompo
     }
     std::vector<ConvexPiece> pieces = decompose_detail::rational_slab(turned);
     metrics.chords += pieces.size() + polygon.holes.size() - 1;  // Euler: pieces = chords - holes + 1
-    metrics.reflex_vertices += reflex_corners(polygon.outer);
-    boundary += perimeter(polygon.outer);
+    metrics.reflex_vertices += decompose_detail::reflex_count(polygon.outer);
+    boundary += decompose_detail::ring_perimeter(polygon.outer);
     input_vertices.insert(input_vertices.end(), polygon.outer.begin(), polygon.outer.end());
     for (const RatRing& h : polygon.holes) {
-      metrics.reflex_vertices += reflex_corners(h);
-      boundary += perimeter(h);
+      metrics.reflex_vertices += decompose_detail::reflex_count(h);
+      boundary += decompose_detail::ring_perimeter(h);
       input_vertices.insert(input_vertices.end(), h.begin(), h.end());
     }
     for (ConvexPiece& piece : pieces) {
       if (!identity) {
         for (RatPoint& p : piece) p = m.backward(p);
       }
-      piece_perimeters += perimeter(piece);
+      piece_perimeters += decompose_detail::ring_perimeter(piece);
       metrics.max_piece_size = std::max(metrics.max_piece_size, piece.size());
       out.pieces.push_back(std::move(piece));
     }

@@ -91,9 +91,9 @@ Sign exact_dot(const RatPoint& a, const RatPoint& b, const RatPoint& c) {
 // are what the filter cannot decide). Otherwise cross-multiplication of the fractions.
 Sign exact_compare(const RatPoint& a, const RatPoint& b, int axis) {
   const detail::ExactCoords ea(a), eb(b);
-  const mpq_class* qa = ea.rational(axis);
-  const mpq_class* qb = eb.rational(axis);
-  if (qa && qb) return mpq_equal(qa->get_mpq_t(), qb->get_mpq_t()) ? Sign::Zero : sign_of(cmp(*qa, *qb));
+  mpq_srcptr qa = ea.rational(axis);
+  mpq_srcptr qb = eb.rational(axis);
+  if (qa && qb) return mpq_equal(qa, qb) ? Sign::Zero : sign_of(mpq_cmp(qa, qb));
   Scratch& s = scratch();
   mpz_mul(s.l.get_mpz_t(), ea.num(axis), eb.den(axis));
   mpz_mul(s.r.get_mpz_t(), eb.num(axis), ea.den(axis));

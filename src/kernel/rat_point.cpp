@@ -32,6 +32,26 @@ void set_int128(mpz_ptr z, Int128 v) {
   if (v < 0) mpz_neg(z, z);
 }
 
+static_assert(GMP_LIMB_BITS == 64, "two limbs hold a 128-bit magnitude");
+
+// z = v as a read-only view over `limbs` (two of them): no allocation.
+void view_int128(mpz_ptr z, mp_limb_t* limbs, Int128 v) {
+  const UInt128 m = v < 0 ? -static_cast<UInt128>(v) : static_cast<UInt128>(v);
+  limbs[0] = static_cast<mp_limb_t>(m);
+  limbs[1] = static_cast<mp_limb_t>(m >> 64);
+  const mp_size_t n = limbs[1] != 0 ? 2 : limbs[0] != 0 ? 1 : 0;
+  mpz_roinit_n(z, limbs, v < 0 ? -n : n);
+}
+
+// z = a copy of v's value over `limbs` (v within two limbs).
+void view_copy(mpz_ptr z, mp_limb_t* limbs, mpz_srcptr v) {
+  const size_t n = mpz_size(v);
+  const mp_limb_t* from = mpz_limbs_read(v);
+  for (size_t i = 0; i < n; ++i) limbs[i] = from[i];
+  const auto size = static_cast<mp_size_t>(n);
+  mpz_roinit_n(z, limbs, mpz_sgn(v) < 0 ? -size : size);
+}
+
 int ctz(std::uint64_t v) { return __builtin_ctzll(v); }
 int ctz(UInt128 v) {
   const auto lo = static_cast<std::uint64_t>(v);
@@ -53,26 +73,21 @@ U binary_gcd(U a, U b) {
 
 static_assert(sizeof(long) == 8, "mpz_set_si takes the 64-bit halves below");
 
-// num / den in lowest terms (den > 0), reduced in __int128 (in 64 bits when both fit: no
-// 128-bit division) before it reaches GMP.
-void set_reduced(mpq_class& q, Int128 num, Int128 den) {
+// num / den to lowest terms (den > 0), in 64 bits when both fit (no 128-bit division).
+void reduce(Int128& num, Int128& den) {
   const UInt128 magnitude = num < 0 ? -static_cast<UInt128>(num) : static_cast<UInt128>(num);
   if (num == 0) {
     den = 1;
   } else if ((magnitude >> 63) == 0 && (static_cast<UInt128>(den) >> 63) == 0) {
     const auto m = static_cast<std::uint64_t>(magnitude), d = static_cast<std::uint64_t>(den);
     const std::uint64_t g = binary_gcd(m, d);
-    const auto reduced = static_cast<long>(m / g);
-    mpz_set_si(mpq_numref(q.get_mpq_t()), num < 0 ? -reduced : reduced);
-    mpz_set_ui(mpq_denref(q.get_mpq_t()), d / g);
-    return;
+    num /= static_cast<Int128>(g);
+    den /= static_cast<Int128>(g);
   } else {
     const auto g = static_cast<Int128>(binary_gcd(magnitude, static_cast<UInt128>(den)));
     num /= g;
     den /= g;
   }
-  set_int128(mpq_numref(q.get_mpq_t()), num);
-  set_int128(mpq_denref(q.get_mpq_t()), den);
 }
 
 }  // namespace
@@ -95,11 +110,10 @@ ExactCoords::ExactCoords(const RatPoint& p) {
     }
     return;
   }
-  rational_[0] = &p.rep_->x;
-  rational_[1] = &p.rep_->y;
   for (int axis = 0; axis < 2; ++axis) {
-    num_[axis] = mpq_numref(rational_[axis]->get_mpq_t());
-    den_[axis] = mpq_denref(rational_[axis]->get_mpq_t());
+    rational_[axis] = &p.rep_->q[axis];
+    num_[axis] = mpq_numref(rational_[axis]);
+    den_[axis] = mpq_denref(rational_[axis]);
   }
 }
 
@@ -111,10 +125,38 @@ mpz_srcptr ExactCoords::view(int slot, std::int64_t v) {
 
 }  // namespace detail
 
+std::shared_ptr<const RatPoint::Rational> RatPoint::Rational::compact(Int128 xn, Int128 xd, Int128 yn, Int128 yd) {
+  auto r = std::make_shared<Rational>();
+  view_int128(mpq_numref(&r->q[0]), r->limbs[0][0], xn);
+  view_int128(mpq_denref(&r->q[0]), r->limbs[0][1], xd);
+  view_int128(mpq_numref(&r->q[1]), r->limbs[1][0], yn);
+  view_int128(mpq_denref(&r->q[1]), r->limbs[1][1], yd);
+  return r;
+}
+
+std::shared_ptr<const RatPoint::Rational> RatPoint::Rational::of(mpq_class&& x, mpq_class&& y) {
+  auto r = std::make_shared<Rational>();
+  mpq_ptr from[2] = {x.get_mpq_t(), y.get_mpq_t()};
+  auto fits = [](mpq_srcptr v) { return mpz_size(mpq_numref(v)) <= kInlineLimbs && mpz_size(mpq_denref(v)) <= kInlineLimbs; };
+  if (fits(from[0]) && fits(from[1])) {
+    for (int axis = 0; axis < 2; ++axis) {
+      view_copy(mpq_numref(&r->q[axis]), r->limbs[axis][0], mpq_numref(from[axis]));
+      view_copy(mpq_denref(&r->q[axis]), r->limbs[axis][1], mpq_denref(from[axis]));
+    }
+    return r;
+  }
+  for (int axis = 0; axis < 2; ++axis) {
+    mpq_init(&r->q[axis]);
+    mpq_swap(&r->q[axis], from[axis]);
+  }
+  r->owned = true;
+  return r;
+}
+
 RatPoint::RatPoint(const Point& p)
     : fx_(static_cast<double>(p.x)), fy_(static_cast<double>(p.y)), ix_(p.x), iy_(p.y) {
   if (!small_coord(p.x) || !small_coord(p.y)) {
-    rep_ = std::make_shared<const Rational>(Rational{mpq_class(p.x), mpq_class(p.y)});
+    rep_ = Rational::compact(p.x, 1, p.y, 1);
   }
 }
 
@@ -129,7 +171,7 @@ RatPoint::RatPoint(mpq_class x, mpq_class y, Canonical) {
     ix_ = x.get_num().get_si();
     iy_ = y.get_num().get_si();
   } else {
-    rep_ = std::make_shared<const Rational>(Rational{std::move(x), std::move(y)});
+    rep_ = Rational::of(std::move(x), std::move(y));
   }
 }
 
@@ -151,22 +193,25 @@ RatPoint RatPoint::homogeneous(Int128 x, Int128 y, Int128 w) {
   // |fx - x| <= (3 * 2^-53 + tiny) |x| < 2^-51 |x|. Magnitudes are >= 2^-126: normal doubles.
   p.fx_ = static_cast<double>(x) / static_cast<double>(w);
   p.fy_ = static_cast<double>(y) / static_cast<double>(w);
-  auto r = std::make_shared<Rational>();
-  set_reduced(r->x, x, w);
-  set_reduced(r->y, y, w);
-  p.rep_ = std::move(r);
+  Int128 xd = w, yd = w;
+  reduce(x, xd);
+  reduce(y, yd);
+  p.rep_ = Rational::compact(x, xd, y, yd);
   return p;
 }
 
-mpq_class RatPoint::x() const { return rep_ ? rep_->x : mpq_class(ix_); }
-mpq_class RatPoint::y() const { return rep_ ? rep_->y : mpq_class(iy_); }
+mpq_class RatPoint::x() const { return rep_ ? mpq_class(&rep_->q[0]) : mpq_class(ix_); }
+mpq_class RatPoint::y() const { return rep_ ? mpq_class(&rep_->q[1]) : mpq_class(iy_); }
 
-bool RatPoint::is_integer() const { return !rep_ || (rep_->x.get_den() == 1 && rep_->y.get_den() == 1); }
+bool RatPoint::is_integer() const {
+  return !rep_ || (mpz_cmp_ui(mpq_denref(&rep_->q[0]), 1) == 0 && mpz_cmp_ui(mpq_denref(&rep_->q[1]), 1) == 0);
+}
 
 Point RatPoint::to_point() const {
   if (!rep_) return {ix_, iy_};
-  MSUM_CHECK(is_integer() && rep_->x.get_num().fits_slong_p() && rep_->y.get_num().fits_slong_p());
-  return {rep_->x.get_num().get_si(), rep_->y.get_num().get_si()};
+  mpz_srcptr x = mpq_numref(&rep_->q[0]), y = mpq_numref(&rep_->q[1]);
+  MSUM_CHECK(is_integer() && mpz_fits_slong_p(x) && mpz_fits_slong_p(y));
+  return {mpz_get_si(x), mpz_get_si(y)};
 }
 
 std::string RatPoint::to_string() const { return x().get_str() + " " + y().get_str(); }
@@ -194,9 +239,9 @@ mpq_class add_axis(const detail::ExactCoords& a, const detail::ExactCoords& b, i
     add_or_sub(num, a.num(axis), num);
     mpz_set(den, a.den(axis));
   } else if (sign > 0) {
-    mpq_add(r.get_mpq_t(), a.rational(axis)->get_mpq_t(), b.rational(axis)->get_mpq_t());
+    mpq_add(r.get_mpq_t(), a.rational(axis), b.rational(axis));
   } else {
-    mpq_sub(r.get_mpq_t(), a.rational(axis)->get_mpq_t(), b.rational(axis)->get_mpq_t());
+    mpq_sub(r.get_mpq_t(), a.rational(axis), b.rational(axis));
   }
   return r;
 }

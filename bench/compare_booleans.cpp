@@ -5,13 +5,19 @@
 // Inputs: neighbouring countries (shared borders), countries against copies of themselves moved
 // by a grid unit, and seeded generated families at a few sizes. For each pair and operation, each
 // timing is the median of K repeats interleaved round-robin (msum, CGAL, msum, ...) so that
-// machine noise hits both alike. msum's time is boolean_operation from its exact polygons; CGAL's
+// machine noise hits both alike. With --blocked, each library instead runs its K repeats in a
+// row after one untimed call (as a benchmark loop of one library would): interleaved, the first
+// large allocation of each call pays for consolidating the small blocks the other library has
+// just freed (glibc's malloc_consolidate), which is then charged to the wrong library. With
+// --consolidate, the runs stay interleaved but each timed call is preceded by an untimed large
+// allocation, which consolidates whatever the previous call freed: neither library pays for the
+// other's (nor for its own earlier) frees. msum's time is boolean_operation from its exact polygons; CGAL's
 // is building both Polygon_set_2 values from prebuilt Epeck polygons, the operation, and reading
 // the polygons with holes out (conversion into and out of CGAL's types excluded); "CGAL op" is
 // the operation and read-out alone, both sets already built. Ratios are CGAL / msum (> 1: msum
 // faster). The last column says whether the results are equal byte for byte once canonical.
 //
-// Usage: msum_compare_booleans [--repeat K] [--filter SUBSTRING]
+// Usage: msum_compare_booleans [--repeat K] [--filter SUBSTRING] [--blocked | --consolidate]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -35,6 +41,13 @@ using namespace msum;
 using namespace msum::oracle;
 
 using test::median;
+
+// An allocation in glibc's large-bin range consolidates every freed small block first.
+void consolidate_heap() {
+  void* p = std::malloc(4096);
+  asm volatile("" : : "g"(p) : "memory");  // keep the pair from being optimised away
+  std::free(p);
+}
 
 std::string fmt(double v) {
   char buf[32];
@@ -149,17 +162,26 @@ std::vector<Pair> pairs() {
 int main(int argc, char** argv) {
   int repeat = 5;
   std::string filter;
+  bool blocked = false, consolidate = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (std::strcmp(argv[i], "--filter") == 0 && i + 1 < argc) {
       filter = argv[++i];
+    } else if (std::strcmp(argv[i], "--blocked") == 0) {
+      blocked = true;
+    } else if (std::strcmp(argv[i], "--consolidate") == 0) {
+      consolidate = true;
     } else {
-      std::cerr << "usage: msum_compare_booleans [--repeat K] [--filter SUBSTRING]\n";
+      std::cerr << "usage: msum_compare_booleans [--repeat K] [--filter SUBSTRING] [--blocked | --consolidate]\n";
       return 2;
     }
   }
-  std::cout << "Median of " << repeat << " interleaved runs, milliseconds; ratio = CGAL / msum (> 1: msum faster).\n\n";
+  std::cout << "Median of " << repeat
+            << (blocked       ? " runs in a row per library (after one untimed run)"
+                : consolidate ? " interleaved runs, each after an untimed consolidating allocation"
+                              : " interleaved runs")
+            << ", milliseconds; ratio = CGAL / msum (> 1: msum faster).\n\n";
   std::cout << "| pair | vertices | op | msum | CGAL | CGAL op | ratio | result vertices | msum = CGAL |\n";
   std::cout << "|---|---:|---|---:|---:|---:|---:|---:|:---:|\n";
   std::vector<double> ratios;
@@ -171,18 +193,40 @@ int main(int argc, char** argv) {
       std::vector<double> mine, theirs, theirs_op;
       RatPolygonSet msum_out;
       std::string error;
-      for (int k = 0; k < repeat; ++k) {
+      auto run_msum = [&](bool record) {
+        if (consolidate) consolidate_heap();
         const auto t0 = std::chrono::steady_clock::now();
         BooleanResult r = boolean_operation(pr.a, pr.b, op);
-        mine.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        if (k == 0) msum_out = std::move(r.polygons);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (!record) return;
+        mine.push_back(ms);
+        if (mine.size() == 1) msum_out = std::move(r.polygons);
+      };
+      auto run_cgal = [&](bool record) {
+        if (consolidate) consolidate_heap();
         const CgalBoolean c = cgal_boolean(ca, cb, op, /*convert=*/false);
         if (!c.ok) {
           error = c.error;
-          break;
+          return false;
         }
-        theirs.push_back(c.ms);
-        theirs_op.push_back(c.ms_op);
+        if (record) {
+          theirs.push_back(c.ms);
+          theirs_op.push_back(c.ms_op);
+        }
+        return true;
+      };
+      if (blocked) {
+        run_msum(false);
+        for (int k = 0; k < repeat; ++k) run_msum(true);
+        if (run_cgal(false)) {
+          for (int k = 0; k < repeat && run_cgal(true); ++k) {
+          }
+        }
+      } else {
+        for (int k = 0; k < repeat; ++k) {
+          run_msum(true);
+          if (!run_cgal(true)) break;
+        }
       }
       std::string same = "—";
       if (error.empty()) {

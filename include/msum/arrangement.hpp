@@ -129,9 +129,9 @@ class PlanarMap {
 
   static constexpr std::uint32_t kNone = UINT32_MAX;
 
+  /// Halfedge h's twin is h ^ 1 (edge e is the pair 2e, 2e + 1), so it is not stored.
   struct Halfedge {
     std::uint32_t origin;  ///< vertex index
-    std::uint32_t twin;
     std::uint32_t next;    ///< next halfedge around the face on the left
     std::uint32_t face;    ///< the face on the left
     std::int32_t weight;   ///< label 0: winding on the left minus winding on the right
@@ -149,7 +149,8 @@ class PlanarMap {
   const std::vector<Face>& faces() const { return faces_; }
   /// One halfedge of each hole (outer cycle of a component inside the face), by face.
   const std::vector<std::uint32_t>& hole_halfedges() const { return hole_halfedges_; }
-  std::uint32_t target(std::uint32_t h) const { return halfedges_[halfedges_[h].twin].origin; }
+  static std::uint32_t twin(std::uint32_t h) { return h ^ 1u; }
+  std::uint32_t target(std::uint32_t h) const { return halfedges_[twin(h)].origin; }
   std::size_t edge_count() const { return halfedges_.size() / 2; }
   /// Vertices with at least one edge (points where all edges cancelled are left out).
   std::size_t vertex_count() const { return connected_vertices_; }
@@ -181,8 +182,12 @@ class PlanarMap {
   RatRing cycle_points(std::uint32_t start) const;
 
   /// Exact point location: the vertex equal to p, else the edge whose interior contains p, else
-  /// the face whose interior contains p. O(log V + E) per query (a scan of the edges).
+  /// the face whose interior contains p. One query costs O(E): locate many points in one call.
   MapLocation locate(const RatPoint& p) const;
+  /// The same for many points at once: binary search among the vertices, then one upward sweep
+  /// over the points and the edges spanning their heights (the ray shooting of face
+  /// construction), O((V + E + Q) log(E + Q)) plus the edges spanning each query's height.
+  std::vector<MapLocation> locate(const std::vector<RatPoint>& points) const;
 
   /// A point strictly inside bounded face f (certified: exact predicates only). O(size of f's cycles) per call.
   RatPoint interior_point(std::uint32_t face) const;

@@ -12,7 +12,6 @@
 
 #include <compare>
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,10 +71,11 @@ class ExactCoords;  // src/kernel/exact_coords.hpp: the kernel's view of a point
 /// triples) and reduced to rationals at once.
 ///
 /// Immutable: nothing changes after construction (no lazy caches), so points may be read from
-/// several threads at once. The rationals are shared by copies, read-only, so a copy costs one
-/// reference-count increment. x() and y() return the exact value by value (a fresh mpq for small
-/// points); the kernel's exact fallbacks read the representation in place
-/// (src/kernel/exact_coords.hpp) without allocating.
+/// several threads at once. The rationals are shared by copies, read-only, through an atomic
+/// reference count, so a copy costs one increment. A point is 40 bytes: the two doubles, and
+/// either the two small integers or the address of the shared rationals (one allocation holding
+/// every limb). x() and y() return the exact value by value (a fresh mpq); the kernel's exact
+/// fallbacks read the representation in place (src/kernel/exact_coords.hpp) without allocating.
 /// Invariant: |fx - x| <= 2^-51 |x| and likewise for y, unless !filterable() (a coordinate whose
 /// magnitude is below the normal double range); fx, fy are exact for small points.
 class RatPoint {
@@ -89,6 +89,40 @@ class RatPoint {
   /// The point (x / w, y / w), w != 0; |x|, |y|, |w| < 2^126.
   static RatPoint homogeneous(detail::Int128 x, detail::Int128 y, detail::Int128 w);
 
+  RatPoint(const RatPoint& o) noexcept
+      : fx_(o.fx_), fy_(o.fy_), iy_(o.iy_), small_(o.small_), filterable_(o.filterable_) {
+    if (small_) {
+      ix_ = o.ix_;
+    } else {
+      rep_ = o.rep_;
+      retain(rep_);
+    }
+  }
+  RatPoint(RatPoint&& o) noexcept : fx_(o.fx_), fy_(o.fy_), iy_(o.iy_), small_(o.small_), filterable_(o.filterable_) {
+    take(o);
+  }
+  RatPoint& operator=(const RatPoint& o) noexcept {
+    if (!o.small_) retain(o.rep_);
+    if (!small_) release(rep_);
+    copy_fields(o);
+    if (small_) {
+      ix_ = o.ix_;
+    } else {
+      rep_ = o.rep_;
+    }
+    return *this;
+  }
+  RatPoint& operator=(RatPoint&& o) noexcept {
+    if (this == &o) return *this;
+    if (!small_) release(rep_);
+    copy_fields(o);
+    take(o);
+    return *this;
+  }
+  ~RatPoint() {
+    if (!small_) release(rep_);
+  }
+
   /// Exact coordinates in lowest terms.
   mpq_class x() const;
   mpq_class y() const;
@@ -96,10 +130,11 @@ class RatPoint {
   double fy() const { return fy_; }
   bool is_integer() const;
   /// Integer coordinates with |c| < 2^detail::kSmallBits: then ix(), iy() hold them.
-  bool is_small() const { return !rep_; }
+  bool is_small() const { return small_; }
   /// False when a coordinate is non-zero but below 2^-1022 in magnitude: the filters then defer
   /// to the exact evaluation (the relative error bound of the doubles does not hold there).
   bool filterable() const { return filterable_; }
+  /// The coordinates of a small point (only then).
   std::int64_t ix() const { return ix_; }
   std::int64_t iy() const { return iy_; }
   /// The grid point, if is_integer() and in int64 range; otherwise throws InternalError.
@@ -111,12 +146,35 @@ class RatPoint {
 
  private:
   friend class detail::ExactCoords;
-  struct Rational;  // the coordinates of a point that is not small
+  struct Rational;  // the coordinates of a point that is not small (src/kernel/exact_coords.hpp)
+  static void retain(const Rational* r) noexcept;
+  static void release(const Rational* r) noexcept;
+  void copy_fields(const RatPoint& o) noexcept {
+    fx_ = o.fx_;
+    fy_ = o.fy_;
+    iy_ = o.iy_;
+    small_ = o.small_;
+    filterable_ = o.filterable_;
+  }
+  // After the other fields are copied from o: takes o's coordinate or its reference.
+  void take(RatPoint& o) noexcept {
+    if (small_) {
+      ix_ = o.ix_;
+    } else {
+      rep_ = o.rep_;
+      o.small_ = true;
+      o.ix_ = 0;
+    }
+  }
 
   double fx_ = 0, fy_ = 0;
-  std::int64_t ix_ = 0, iy_ = 0;  ///< the coordinates of a small point
+  union {
+    std::int64_t ix_ = 0;  ///< x of a small point
+    const Rational* rep_;  ///< the shared rationals (one reference held) of a point that is not small
+  };
+  std::int64_t iy_ = 0;  ///< y of a small point
+  bool small_ = true;
   bool filterable_ = true;
-  std::shared_ptr<const Rational> rep_;  ///< null for small points
 };
 
 RatPoint operator+(const RatPoint& a, const RatPoint& b);

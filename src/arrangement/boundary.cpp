@@ -50,7 +50,7 @@ std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_cycles(const std::ve
 
 std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_halfedge_cycles(const std::vector<char>& in) const {
   auto is_boundary = [&](std::uint32_t h) {
-    return in[halfedges_[h].face] && !in[halfedges_[halfedges_[h].twin].face];
+    return in[halfedges_[h].face] && !in[halfedges_[twin(h)].face];
   };
   std::vector<std::vector<std::uint32_t>> cycles;
   std::vector<char> used(halfedges_.size(), 0);
@@ -66,7 +66,7 @@ std::vector<std::vector<std::uint32_t>> PlanarMap::boundary_halfedge_cycles(cons
       // Rotate clockwise around the target from twin(h) to the first boundary halfedge: next(h)
       // is the first one clockwise, and next(twin(g)) follows g.
       std::uint32_t g = halfedges_[h].next;
-      while (!is_boundary(g)) g = halfedges_[halfedges_[g].twin].next;
+      while (!is_boundary(g)) g = halfedges_[twin(g)].next;
       h = g;
     } while (h != h0);
     split_at_repeated_vertices(ring, cycles, halfedges_, at);

@@ -38,7 +38,8 @@ bool nearer(const std::vector<RatPoint>& v, const RayEdge& a, const RayEdge& b, 
 
 }  // namespace
 
-std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins) {
+std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins,
+                                      std::vector<std::uint32_t>* on_edge) {
   const std::vector<RatPoint>& v = map.vertices();
   const auto& he = map.halfedges();
   // Only edges whose height range (widened past the approximation error) holds some origin's
@@ -72,6 +73,7 @@ std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<Ra
             [&](std::uint32_t x, std::uint32_t y) { return compare_y(origins[x], origins[y]) == Sign::Negative; });
 
   std::vector<std::uint32_t> hits(origins.size(), PlanarMap::kNone);
+  if (on_edge) on_edge->assign(origins.size(), PlanarMap::kNone);
   std::vector<std::uint32_t> active;  // indices into edges
   std::size_t next = 0;
   for (std::uint32_t q : order) {
@@ -87,9 +89,14 @@ std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<Ra
       }
       ++k;
       if (r.xlo > p.fx() && compare_x(v[r.lo], p) == Sign::Positive && compare_x(v[r.hi], p) == Sign::Positive) continue;
-      // Zero: the edge starts at p (callers exclude points inside edges), so just above p it is at
-      // or east of p; Positive: p lies west of the edge.
-      if (orientation(v[r.lo], v[r.hi], p) != Sign::Negative) continue;
+      // Zero: p is on the edge's line, at or above its lower end and below its upper end: the
+      // lower end itself (just above p the edge is at or east of p), or a point inside the edge.
+      // Positive: p lies west of the edge.
+      const Sign side = orientation(v[r.lo], v[r.hi], p);
+      if (side == Sign::Zero && on_edge && (*on_edge)[q] == PlanarMap::kNone && compare_y(v[r.lo], p) == Sign::Negative) {
+        (*on_edge)[q] = r.down / 2;
+      }
+      if (side != Sign::Negative) continue;
       if (!best || nearer(v, r, *best, p)) best = &r;
     }
     if (best) hits[q] = best->down;
@@ -99,19 +106,65 @@ std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<Ra
 
 }  // namespace detail
 
-MapLocation PlanarMap::locate(const RatPoint& p) const {
-  const auto it = std::lower_bound(vertices_.begin(), vertices_.end(), p, RatPointLess{});
-  if (it != vertices_.end() && compare_xy(*it, p) == Sign::Zero) {
-    const auto vi = static_cast<std::uint32_t>(it - vertices_.begin());
-    if (vertex_out_[vi] != kNone) return {MapLocation::Kind::Vertex, vi};
-  }
-  for (std::uint32_t e = 0; e < edge_count(); ++e) {
-    if (in_segment_interior(p, vertices_[halfedges_[2 * e].origin], vertices_[halfedges_[2 * e + 1].origin])) {
-      return {MapLocation::Kind::Edge, e};
+MapLocation PlanarMap::locate(const RatPoint& p) const { return locate(std::vector<RatPoint>{p})[0]; }
+
+std::vector<MapLocation> PlanarMap::locate(const std::vector<RatPoint>& points) const {
+  std::vector<MapLocation> out(points.size());
+  // Vertices by binary search (the vertices are sorted); the rest by one upward sweep.
+  std::vector<RatPoint> rest;
+  std::vector<std::uint32_t> rest_index;
+  for (std::uint32_t k = 0; k < points.size(); ++k) {
+    const RatPoint& p = points[k];
+    const auto it = std::lower_bound(vertices_.begin(), vertices_.end(), p, RatPointLess{});
+    if (it != vertices_.end() && compare_xy(*it, p) == Sign::Zero) {
+      const auto vi = static_cast<std::uint32_t>(it - vertices_.begin());
+      if (vertex_out_[vi] != kNone) {
+        out[k] = {MapLocation::Kind::Vertex, vi};
+        continue;
+      }
     }
+    rest.push_back(p);
+    rest_index.push_back(k);
   }
-  const std::uint32_t h = detail::shoot_west(*this, {p})[0];
-  return {MapLocation::Kind::Face, h == kNone ? 0u : halfedges_[h].face};
+  if (rest.empty()) return out;
+  // Inside a horizontal edge: horizontal edges by height, then by west end (edges at one height
+  // are interior-disjoint, so only the last one starting west of p can hold it).
+  struct Flat {
+    std::uint32_t west, east, edge;
+  };
+  std::vector<Flat> flats;
+  for (std::uint32_t e = 0; e < edge_count(); ++e) {
+    const std::uint32_t a = halfedges_[2 * e].origin, b = halfedges_[2 * e + 1].origin;  // a < b
+    if (compare_y(vertices_[a], vertices_[b]) == Sign::Zero) flats.push_back({a, b, e});
+  }
+  std::sort(flats.begin(), flats.end(), [&](const Flat& x, const Flat& y) {
+    const Sign s = compare_y(vertices_[x.west], vertices_[y.west]);
+    return s != Sign::Zero ? s == Sign::Negative : compare_x(vertices_[x.west], vertices_[y.west]) == Sign::Negative;
+  });
+  std::vector<std::uint32_t> on_edge;
+  const std::vector<std::uint32_t> hits = detail::shoot_west(*this, rest, &on_edge);
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    const RatPoint& p = rest[k];
+    MapLocation& where = out[rest_index[k]];
+    if (on_edge[k] != kNone) {
+      where = {MapLocation::Kind::Edge, on_edge[k]};
+      continue;
+    }
+    // The last horizontal edge at or before (p.y, p.x).
+    const auto after = std::upper_bound(flats.begin(), flats.end(), p, [&](const RatPoint& q, const Flat& f) {
+      const Sign s = compare_y(q, vertices_[f.west]);
+      return s != Sign::Zero ? s == Sign::Negative : compare_x(q, vertices_[f.west]) == Sign::Negative;
+    });
+    if (after != flats.begin()) {
+      const Flat& f = *(after - 1);
+      if (compare_y(vertices_[f.west], p) == Sign::Zero && compare_x(p, vertices_[f.east]) == Sign::Negative) {
+        where = {MapLocation::Kind::Edge, f.edge};
+        continue;
+      }
+    }
+    where = {MapLocation::Kind::Face, hits[k] == kNone ? 0u : halfedges_[hits[k]].face};
+  }
+  return out;
 }
 
 RatPoint PlanarMap::interior_point(std::uint32_t face) const {

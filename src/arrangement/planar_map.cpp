@@ -146,7 +146,7 @@ std::vector<std::uint32_t> PlanarMap::outgoing(std::uint32_t v) const {
   std::uint32_t g = s;
   do {
     out.push_back(g);
-    g = halfedges_[halfedges_[g].twin].next;
+    g = halfedges_[twin(g)].next;
   } while (g != s);
   std::reverse(out.begin() + 1, out.end());
   return out;
@@ -170,8 +170,8 @@ void PlanarMap::build(detail::SplitResult&& split) {
   for (std::size_t e = 0; e < ne; ++e) {
     const detail::SplitEdge& se = split.edges[e];
     const auto d0 = static_cast<std::int32_t>(counts_[e * labels * 2]) - static_cast<std::int32_t>(counts_[e * labels * 2 + 1]);
-    halfedges_[2 * e] = {se.u, static_cast<std::uint32_t>(2 * e + 1), 0, kNone, d0, kUnset};
-    halfedges_[2 * e + 1] = {se.v, static_cast<std::uint32_t>(2 * e), 0, kNone, -d0, kUnset};
+    halfedges_[2 * e] = {se.u, 0, kNone, d0, kUnset};
+    halfedges_[2 * e + 1] = {se.v, 0, kNone, -d0, kUnset};
     supports_[e] = se.support;
     ++first[se.u + 1];
     ++first[se.v + 1];
@@ -202,7 +202,7 @@ void PlanarMap::build(detail::SplitResult&& split) {
     }
     vertex_out_[v] = out[b];
     // next of the halfedge arriving along twin(out[k]) leaves v just clockwise of out[k].
-    for (std::uint32_t k = b; k < end; ++k) halfedges_[halfedges_[out[k]].twin].next = out[k == b ? end - 1 : k - 1];
+    for (std::uint32_t k = b; k < end; ++k) halfedges_[twin(out[k])].next = out[k == b ? end - 1 : k - 1];
   }
   std::vector<std::uint32_t>().swap(out);
   std::vector<std::uint32_t>().swap(first);
@@ -243,7 +243,7 @@ void PlanarMap::build(detail::SplitResult&& split) {
             seen[w] = 1;
             stack.push_back(w);
           }
-          g = halfedges_[halfedges_[g].twin].next;
+          g = halfedges_[twin(g)].next;
         } while (g != s);
       }
       // All edges at p point east (or north): the outer side lies between the halfedge of largest
@@ -257,16 +257,16 @@ void PlanarMap::build(detail::SplitResult&& split) {
         return dy == Sign::Positive || (dy == Sign::Zero && compare_x(t, vertices_[p]) == Sign::Positive);
       };
       std::uint32_t h_outer = kNone;
-      std::uint32_t g = halfedges_[halfedges_[s].twin].next;  // the largest angle
+      std::uint32_t g = halfedges_[twin(s)].next;  // the largest angle
       for (;;) {
         if (upper(g)) {
           h_outer = g;
           break;
         }
         if (g == s) break;
-        g = halfedges_[halfedges_[g].twin].next;
+        g = halfedges_[twin(g)].next;
       }
-      if (h_outer == kNone) h_outer = halfedges_[halfedges_[s].twin].next;
+      if (h_outer == kNone) h_outer = halfedges_[twin(s)].next;
       MSUM_CHECK(!is_outer_cycle[cycle_of(h_outer)]);
       is_outer_cycle[cycle_of(h_outer)] = 1;
       component_vertex.push_back(p);
@@ -350,7 +350,7 @@ void PlanarMap::build(detail::SplitResult&& split) {
     do {
       const std::uint32_t e = h / 2;
       const bool forward_half = (h & 1u) == 0;
-      const std::uint32_t g = halfedges_[halfedges_[h].twin].face;
+      const std::uint32_t g = halfedges_[twin(h)].face;
       for (std::uint32_t l = 0; l < labels; ++l) {
         // Crossing h from left (f) to right (g) subtracts h's net multiplicity.
         const std::int32_t d = static_cast<std::int32_t>(forward(e, l)) - static_cast<std::int32_t>(backward(e, l));

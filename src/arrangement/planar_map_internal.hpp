@@ -12,9 +12,12 @@ namespace msum::detail {
 /// For each origin p, the first edge hit by the ray from p going west at height p.y + epsilon
 /// (symbolically perturbed upward: an edge counts when its lower end is at or below p.y and its
 /// upper end above), as its downward halfedge, whose left face is the face just west of p; or
-/// PlanarMap::kNone when the ray hits nothing. No origin may lie on an edge's interior. Uses the
-/// vertices and the halfedges' origin and twin only. A sweep upward over the origins keeps the
-/// edges spanning the current height; each query scans them: O((E + Q) log + sum of spans).
-std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins);
+/// PlanarMap::kNone when the ray hits nothing. Uses the vertices and the halfedges' origins only. A
+/// sweep upward over the origins keeps the edges spanning the current height; each query scans
+/// them: O((E + Q) log + sum of spans). With `on_edge`, it also receives per origin the edge
+/// whose interior holds it, if a non-horizontal one does (kNone otherwise); without it, no origin
+/// may lie inside an edge.
+std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins,
+                                      std::vector<std::uint32_t>* on_edge = nullptr);
 
 }  // namespace msum::detail

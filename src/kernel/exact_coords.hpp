@@ -2,7 +2,7 @@
 // The kernel's read-only view of a RatPoint's exact value, for the exact fallbacks.
 #pragma once
 
-#include <memory>
+#include <atomic>
 
 #include "msum/kernel.hpp"
 
@@ -10,32 +10,31 @@ namespace msum {
 
 /// The coordinates of a point that is not small, in lowest terms, in one allocation.
 ///
-/// Compact (every numerator and denominator within two limbs, as every crossing of input-sized
-/// segments is): q[axis] are read-only GMP views (mpz_roinit_n) over the limbs stored here, so a
-/// crossing costs one allocation instead of five. Otherwise q[axis] are GMP's own rationals,
-/// cleared with the point. Never copied or moved: the views point into the object.
+/// A header (reference count, the four integers' signed limb counts) followed by the limbs of
+/// x's numerator, x's denominator, y's numerator and y's denominator, each exactly as long as it
+/// needs: a crossing of input-sized segments takes one allocation of about 72 bytes, where GMP
+/// integers took five. ExactCoords reads the integers through read-only GMP views
+/// (mpz_roinit_n). Made by make(), freed by the last RatPoint that refers to it.
 struct RatPoint::Rational {
-  static constexpr int kInlineLimbs = 2;  ///< per integer: magnitudes below 2^128
+  mutable std::atomic<std::uint32_t> refs{1};
+  std::int32_t sizes[2][2] = {};  ///< [axis][numerator, denominator]: signed, as mpz_roinit_n takes them
 
-  __mpq_struct q[2];
-  mp_limb_t limbs[2][2][kInlineLimbs];  ///< [axis][numerator, denominator]
-  bool owned = false;
+  /// The limbs of integer k = 2 * axis + (0: numerator, 1: denominator).
+  const mp_limb_t* limbs(int axis, int part) const;
+  std::size_t limb_count() const;
 
   /// x = xn / xd and y = yn / yd, already in lowest terms (xd, yd > 0).
-  static std::shared_ptr<const Rational> compact(detail::Int128 xn, detail::Int128 xd, detail::Int128 yn,
-                                                 detail::Int128 yd);
-  /// x and y in lowest terms: compact when they fit, else GMP's own (moved from x and y).
-  static std::shared_ptr<const Rational> of(mpq_class&& x, mpq_class&& y);
+  static const Rational* make(detail::Int128 xn, detail::Int128 xd, detail::Int128 yn, detail::Int128 yd);
+  /// x and y, in lowest terms.
+  static const Rational* make(const mpq_class& x, const mpq_class& y);
 
-  Rational() = default;
-  Rational(const Rational&) = delete;
-  Rational& operator=(const Rational&) = delete;
-  ~Rational() {
-    if (owned) {
-      mpq_clear(&q[0]);
-      mpq_clear(&q[1]);
-    }
-  }
+ private:
+  /// Where the limbs start after the header.
+  static constexpr std::size_t kLimbOffset = (sizeof(std::atomic<std::uint32_t>) + sizeof(std::int32_t[2][2]) +
+                                              alignof(mp_limb_t) - 1) / alignof(mp_limb_t) * alignof(mp_limb_t);
+  /// A Rational with room for the limbs that `sizes` call for; the caller fills them.
+  static Rational* allocate(const std::int32_t (&sizes)[2][2]);
+  mp_limb_t* limbs(int axis, int part) { return const_cast<mp_limb_t*>(std::as_const(*this).limbs(axis, part)); }
 };
 
 namespace detail {
@@ -44,8 +43,9 @@ static_assert(GMP_LIMB_BITS == 64 && GMP_NAIL_BITS == 0, "ExactCoords stores an 
 
 /// A point's coordinates as fractions num / den in lowest terms, den > 0: the GMP integers of a
 /// rational point, or read-only GMP views (mpz_roinit_n) of the integers of a small point, over
-/// den 1. No allocation: a small point needs no mpq of its own to take part in exact arithmetic. Views may point into this object: it is neither copied nor moved, and
-/// lives on the stack of one predicate call.
+/// den 1, or of the inline integers of a compact rational point. No allocation: no point needs an
+/// mpq of its own to take part in exact arithmetic. Views may point into this object: it is
+/// neither copied nor moved, and lives on the stack of one predicate call.
 class ExactCoords {
  public:
   explicit ExactCoords(const RatPoint& p);
@@ -65,7 +65,7 @@ class ExactCoords {
 
   mp_limb_t limbs_[3];
   __mpz_struct views_[3];
-  __mpq_struct small_q_[2];
+  __mpq_struct small_q_[2];  // a small point's coordinates, or views of a compact point's
   mpz_srcptr num_[2], den_[2];
   mpq_srcptr rational_[2] = {nullptr, nullptr};
 };

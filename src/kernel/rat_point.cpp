@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // RatPoint: small integers inline or shared read-only GMP rationals, behind one immutable value.
 #include <cmath>
+#include <cstring>
+#include <new>
 
 #include "kernel/exact_coords.hpp"
 #include "msum/error.hpp"
@@ -34,22 +36,13 @@ void set_int128(mpz_ptr z, Int128 v) {
 
 static_assert(GMP_LIMB_BITS == 64, "two limbs hold a 128-bit magnitude");
 
-// z = v as a read-only view over `limbs` (two of them): no allocation.
-void view_int128(mpz_ptr z, mp_limb_t* limbs, Int128 v) {
+// |v| into two limbs; returns the signed size.
+std::int32_t put_int128(mp_limb_t* limbs, Int128 v) {
   const UInt128 m = v < 0 ? -static_cast<UInt128>(v) : static_cast<UInt128>(v);
   limbs[0] = static_cast<mp_limb_t>(m);
   limbs[1] = static_cast<mp_limb_t>(m >> 64);
-  const mp_size_t n = limbs[1] != 0 ? 2 : limbs[0] != 0 ? 1 : 0;
-  mpz_roinit_n(z, limbs, v < 0 ? -n : n);
-}
-
-// z = a copy of v's value over `limbs` (v within two limbs).
-void view_copy(mpz_ptr z, mp_limb_t* limbs, mpz_srcptr v) {
-  const size_t n = mpz_size(v);
-  const mp_limb_t* from = mpz_limbs_read(v);
-  for (size_t i = 0; i < n; ++i) limbs[i] = from[i];
-  const auto size = static_cast<mp_size_t>(n);
-  mpz_roinit_n(z, limbs, mpz_sgn(v) < 0 ? -size : size);
+  const std::int32_t n = limbs[1] != 0 ? 2 : limbs[0] != 0 ? 1 : 0;
+  return v < 0 ? -n : n;
 }
 
 int ctz(std::uint64_t v) { return __builtin_ctzll(v); }
@@ -100,7 +93,7 @@ mpz_class to_mpz(Int128 v) {
 }
 
 ExactCoords::ExactCoords(const RatPoint& p) {
-  if (!p.rep_) {
+  if (p.small_) {
     num_[0] = view(0, p.ix_);
     num_[1] = view(1, p.iy_);
     den_[0] = den_[1] = view(2, 1);
@@ -110,8 +103,11 @@ ExactCoords::ExactCoords(const RatPoint& p) {
     }
     return;
   }
+  const RatPoint::Rational& r = *p.rep_;
   for (int axis = 0; axis < 2; ++axis) {
-    rational_[axis] = &p.rep_->q[axis];
+    mpz_roinit_n(mpq_numref(&small_q_[axis]), r.limbs(axis, 0), r.sizes[axis][0]);
+    mpz_roinit_n(mpq_denref(&small_q_[axis]), r.limbs(axis, 1), r.sizes[axis][1]);
+    rational_[axis] = &small_q_[axis];
     num_[axis] = mpq_numref(rational_[axis]);
     den_[axis] = mpq_denref(rational_[axis]);
   }
@@ -125,38 +121,71 @@ mpz_srcptr ExactCoords::view(int slot, std::int64_t v) {
 
 }  // namespace detail
 
-std::shared_ptr<const RatPoint::Rational> RatPoint::Rational::compact(Int128 xn, Int128 xd, Int128 yn, Int128 yd) {
-  auto r = std::make_shared<Rational>();
-  view_int128(mpq_numref(&r->q[0]), r->limbs[0][0], xn);
-  view_int128(mpq_denref(&r->q[0]), r->limbs[0][1], xd);
-  view_int128(mpq_numref(&r->q[1]), r->limbs[1][0], yn);
-  view_int128(mpq_denref(&r->q[1]), r->limbs[1][1], yd);
+namespace {
+std::size_t magnitude(std::int32_t size) { return static_cast<std::size_t>(size < 0 ? -size : size); }
+}  // namespace
+
+RatPoint::Rational* RatPoint::Rational::allocate(const std::int32_t (&sizes)[2][2]) {
+  static_assert(kLimbOffset >= sizeof(Rational), "the limbs follow the header");
+  std::size_t limbs = 0;
+  for (const auto& axis : sizes)
+    for (std::int32_t size : axis) limbs += magnitude(size);
+  void* memory = ::operator new(kLimbOffset + limbs * sizeof(mp_limb_t));
+  auto* r = new (memory) Rational;
+  std::memcpy(r->sizes, sizes, sizeof sizes);
   return r;
 }
 
-std::shared_ptr<const RatPoint::Rational> RatPoint::Rational::of(mpq_class&& x, mpq_class&& y) {
-  auto r = std::make_shared<Rational>();
-  mpq_ptr from[2] = {x.get_mpq_t(), y.get_mpq_t()};
-  auto fits = [](mpq_srcptr v) { return mpz_size(mpq_numref(v)) <= kInlineLimbs && mpz_size(mpq_denref(v)) <= kInlineLimbs; };
-  if (fits(from[0]) && fits(from[1])) {
-    for (int axis = 0; axis < 2; ++axis) {
-      view_copy(mpq_numref(&r->q[axis]), r->limbs[axis][0], mpq_numref(from[axis]));
-      view_copy(mpq_denref(&r->q[axis]), r->limbs[axis][1], mpq_denref(from[axis]));
-    }
-    return r;
+std::size_t RatPoint::Rational::limb_count() const {
+  return magnitude(sizes[0][0]) + magnitude(sizes[0][1]) + magnitude(sizes[1][0]) + magnitude(sizes[1][1]);
+}
+
+const mp_limb_t* RatPoint::Rational::limbs(int axis, int part) const {
+  const auto* first = reinterpret_cast<const mp_limb_t*>(reinterpret_cast<const char*>(this) + kLimbOffset);
+  std::size_t offset = 0;
+  for (int k = 0; k < 2 * axis + part; ++k) offset += magnitude(sizes[k / 2][k % 2]);
+  return first + offset;
+}
+
+const RatPoint::Rational* RatPoint::Rational::make(Int128 xn, Int128 xd, Int128 yn, Int128 yd) {
+  mp_limb_t limbs[4][2];
+  const std::int32_t sizes[2][2] = {{put_int128(limbs[0], xn), put_int128(limbs[1], xd)},
+                                    {put_int128(limbs[2], yn), put_int128(limbs[3], yd)}};
+  Rational* r = allocate(sizes);
+  for (int k = 0; k < 4; ++k) {
+    std::memcpy(r->limbs(k / 2, k % 2), limbs[k], magnitude(sizes[k / 2][k % 2]) * sizeof(mp_limb_t));
   }
-  for (int axis = 0; axis < 2; ++axis) {
-    mpq_init(&r->q[axis]);
-    mpq_swap(&r->q[axis], from[axis]);
-  }
-  r->owned = true;
   return r;
+}
+
+const RatPoint::Rational* RatPoint::Rational::make(const mpq_class& x, const mpq_class& y) {
+  mpz_srcptr from[4] = {x.get_num_mpz_t(), x.get_den_mpz_t(), y.get_num_mpz_t(), y.get_den_mpz_t()};
+  std::int32_t sizes[2][2];
+  for (int k = 0; k < 4; ++k) {
+    const auto n = static_cast<std::int32_t>(mpz_size(from[k]));
+    sizes[k / 2][k % 2] = mpz_sgn(from[k]) < 0 ? -n : n;
+  }
+  Rational* r = allocate(sizes);
+  for (int k = 0; k < 4; ++k) {
+    std::memcpy(r->limbs(k / 2, k % 2), mpz_limbs_read(from[k]), mpz_size(from[k]) * sizeof(mp_limb_t));
+  }
+  return r;
+}
+
+void RatPoint::retain(const Rational* r) noexcept { r->refs.fetch_add(1, std::memory_order_relaxed); }
+
+void RatPoint::release(const Rational* r) noexcept {
+  if (r->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+    r->~Rational();
+    ::operator delete(const_cast<Rational*>(r));
+  }
 }
 
 RatPoint::RatPoint(const Point& p)
     : fx_(static_cast<double>(p.x)), fy_(static_cast<double>(p.y)), ix_(p.x), iy_(p.y) {
   if (!small_coord(p.x) || !small_coord(p.y)) {
-    rep_ = Rational::compact(p.x, 1, p.y, 1);
+    rep_ = Rational::make(p.x, 1, p.y, 1);
+    small_ = false;
   }
 }
 
@@ -171,7 +200,8 @@ RatPoint::RatPoint(mpq_class x, mpq_class y, Canonical) {
     ix_ = x.get_num().get_si();
     iy_ = y.get_num().get_si();
   } else {
-    rep_ = Rational::of(std::move(x), std::move(y));
+    rep_ = Rational::make(x, y);
+    small_ = false;
   }
 }
 
@@ -196,20 +226,24 @@ RatPoint RatPoint::homogeneous(Int128 x, Int128 y, Int128 w) {
   Int128 xd = w, yd = w;
   reduce(x, xd);
   reduce(y, yd);
-  p.rep_ = Rational::compact(x, xd, y, yd);
+  p.rep_ = Rational::make(x, xd, y, yd);
+  p.small_ = false;
   return p;
 }
 
-mpq_class RatPoint::x() const { return rep_ ? mpq_class(&rep_->q[0]) : mpq_class(ix_); }
-mpq_class RatPoint::y() const { return rep_ ? mpq_class(&rep_->q[1]) : mpq_class(iy_); }
+mpq_class RatPoint::x() const { return small_ ? mpq_class(ix_) : mpq_class(detail::ExactCoords(*this).q(0)); }
+mpq_class RatPoint::y() const { return small_ ? mpq_class(iy_) : mpq_class(detail::ExactCoords(*this).q(1)); }
 
 bool RatPoint::is_integer() const {
-  return !rep_ || (mpz_cmp_ui(mpq_denref(&rep_->q[0]), 1) == 0 && mpz_cmp_ui(mpq_denref(&rep_->q[1]), 1) == 0);
+  if (small_) return true;
+  const detail::ExactCoords e(*this);
+  return mpz_cmp_ui(e.den(0), 1) == 0 && mpz_cmp_ui(e.den(1), 1) == 0;
 }
 
 Point RatPoint::to_point() const {
-  if (!rep_) return {ix_, iy_};
-  mpz_srcptr x = mpq_numref(&rep_->q[0]), y = mpq_numref(&rep_->q[1]);
+  if (small_) return {ix_, iy_};
+  const detail::ExactCoords e(*this);
+  mpz_srcptr x = e.num(0), y = e.num(1);
   MSUM_CHECK(is_integer() && mpz_fits_slong_p(x) && mpz_fits_slong_p(y));
   return {mpz_get_si(x), mpz_get_si(y)};
 }

@@ -10,7 +10,6 @@ std::string map_invariant_violation(const PlanarMap& map) {
   std::ostringstream why;
   const auto& he = map.halfedges();
   for (std::uint32_t h = 0; h < he.size(); ++h) {
-    if (he[he[h].twin].twin != h) return (why << "twin of twin of " << h, why.str());
     if (he[he[h].next].origin != map.target(h)) return (why << "next of " << h << " does not start at its target", why.str());
     if (he[he[h].next].face != he[h].face) return (why << "next of " << h << " has another face", why.str());
     if (he[h].face >= map.faces().size()) return (why << "halfedge " << h << " has no face", why.str());
@@ -42,7 +41,7 @@ std::string map_invariant_violation(const PlanarMap& map) {
     for (std::uint32_t l = 0; l < map.label_count(); ++l) {
       const int d = static_cast<int>(map.forward(edge, l)) - static_cast<int>(map.backward(edge, l));
       const int expect = (h % 2 == 0) ? d : -d;
-      if (map.winding(he[h].face, l) - map.winding(he[he[h].twin].face, l) != expect) {
+      if (map.winding(he[h].face, l) - map.winding(he[PlanarMap::twin(h)].face, l) != expect) {
         return (why << "label " << l << " windings inconsistent across halfedge " << h, why.str());
       }
     }

@@ -75,6 +75,71 @@ TEST(PlanarMap, LocateFindsVerticesEdgesAndFacesExactly) {
   EXPECT_EQ(test::map_invariant_violation(m), "");
 }
 
+// The winding number of the weighted segments around p (on none of them): the crossings of the
+// ray from p to the east, upward +weight and downward -weight, half-open in y. Independent of the map.
+int brute_winding(const std::vector<WeightedSegment>& segments, const RatPoint& p) {
+  int w = 0;
+  for (const WeightedSegment& s : segments) {
+    const bool up = compare_y(s.source, p) != Sign::Positive && compare_y(s.target, p) == Sign::Positive;
+    const bool down = compare_y(s.target, p) != Sign::Positive && compare_y(s.source, p) == Sign::Positive;
+    if (up && orientation(s.source, s.target, p) == Sign::Positive) w += s.weight;
+    if (down && orientation(s.source, s.target, p) == Sign::Negative) w -= s.weight;
+  }
+  return w;
+}
+
+TEST(PlanarMap, LocatingManyPointsAgreesWithABruteForceOracle) {
+  std::mt19937_64 rng(20261222);
+  std::uint64_t seed = 5;
+  for (gen::Family family : gen::all_families()) {
+    const gen::Case a = gen::make_case(family, 8, seed++, 64);
+    const gen::Case b = gen::make_case(family, 8, seed++, 64);
+    std::vector<WeightedSegment> s;
+    for (const Ring& r : a.rings) add_ring(s, r, 0);
+    for (const Ring& r : b.rings) {
+      Ring moved = r;
+      for (Point& q : moved) q = q + Point{3, 2};
+      add_ring(s, moved, 0);
+    }
+    const PlanarMap m(s);
+    ASSERT_TRUE(m.windings_defined());
+    // Queries: every vertex, every edge's midpoint, random grid and half-grid points.
+    std::vector<RatPoint> queries(m.vertices().begin(), m.vertices().end());
+    for (std::uint32_t e = 0; e < m.edge_count(); ++e) {
+      const RatPoint &u = m.vertices()[m.halfedges()[2 * e].origin], &v = m.vertices()[m.halfedges()[2 * e + 1].origin];
+      queries.push_back(RatPoint((u.x() + v.x()) / 2, (u.y() + v.y()) / 2));
+    }
+    std::uniform_int_distribution<int> coord(-140, 280);
+    for (int k = 0; k < 400; ++k) queries.push_back(RatPoint(mpq_class(coord(rng), 2), mpq_class(coord(rng), 2)));
+    const std::vector<MapLocation> at = m.locate(queries);
+    ASSERT_EQ(at.size(), queries.size());
+    for (std::size_t k = 0; k < queries.size(); ++k) {
+      const RatPoint& p = queries[k];
+      SCOPED_TRACE(a.describe() + " query " + p.to_string());
+      // Exactly one kind holds, found by brute force over the whole map.
+      std::uint32_t vertex = PlanarMap::kNone, edge = PlanarMap::kNone;
+      for (std::uint32_t v = 0; v < m.vertices().size(); ++v) {
+        if (m.vertices()[v] == p) vertex = v;
+      }
+      for (std::uint32_t e = 0; e < m.edge_count() && vertex == PlanarMap::kNone; ++e) {
+        if (in_segment_interior(p, m.vertices()[m.halfedges()[2 * e].origin], m.vertices()[m.halfedges()[2 * e + 1].origin])) edge = e;
+      }
+      if (vertex != PlanarMap::kNone) {
+        EXPECT_EQ(at[k].kind, MapLocation::Kind::Vertex);
+        EXPECT_EQ(at[k].index, vertex);
+      } else if (edge != PlanarMap::kNone) {
+        EXPECT_EQ(at[k].kind, MapLocation::Kind::Edge);
+        EXPECT_EQ(at[k].index, edge);
+      } else {
+        ASSERT_EQ(at[k].kind, MapLocation::Kind::Face);
+        EXPECT_EQ(m.winding(at[k].index, 0), brute_winding(s, p));
+        EXPECT_EQ(at[k].kind, m.locate(p).kind);  // one query at a time agrees
+        EXPECT_EQ(at[k].index, m.locate(p).index);
+      }
+    }
+  }
+}
+
 TEST(PlanarMap, RayThroughAVertexIsPerturbedUpward) {
   // A diamond whose left corner lies exactly west of the query point inside it.
   std::vector<WeightedSegment> s;

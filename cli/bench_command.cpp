@@ -4,11 +4,13 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <type_traits>
 
 #include "msum/boolean.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "heap_accounting.hpp"
 #include "inputs.hpp"
 #include "limits.hpp"
 #include "method_options.hpp"
@@ -26,6 +28,30 @@ struct BenchArgs {
   int repeat = 5;
   std::string op;  ///< a Boolean operation to time instead of the sum
   bool tight = false;  ///< --tight: time the sum with its tight set
+  bool heap = false;   ///< --heap: report the computation's peak heap
+};
+
+// The peak heap of the computations run through it (--heap), beyond what was live before each.
+class HeapPeak {
+ public:
+  explicit HeapPeak(bool on) : on_(on) {
+    if (on_) enable_heap_accounting();
+  }
+  template <class F>
+  auto run(F&& f) {
+    std::optional<HeapBaseline> base;
+    if (on_) base.emplace();
+    auto result = f();
+    if (on_) bytes_ = std::max(bytes_, thread_heap_peak());
+    return result;
+  }
+  void report(nlohmann::ordered_json& j) const {
+    if (on_) j["heap_peak_bytes"] = bytes_;
+  }
+
+ private:
+  bool on_;
+  std::size_t bytes_ = 0;
 };
 
 double median(std::vector<double> v) {
@@ -95,11 +121,12 @@ int run_boolean_bench(const BenchArgs& args) {
   const BooleanOperands operands = boolean_operands(in.mapping);
   std::vector<double> ms;
   std::optional<BooleanResult> last;
+  HeapPeak heap(args.heap);
   Stage timing("timing", "run");
   for (int i = 0; i < args.repeat; ++i) {
     timing.at(static_cast<std::size_t>(i) + 1, static_cast<std::size_t>(args.repeat));
     Stopwatch clock;
-    BooleanResult r = boolean_operation(operands.a, operands.b, *op);
+    BooleanResult r = heap.run([&] { return boolean_operation(operands.a, operands.b, *op); });
     ms.push_back(clock.milliseconds());
     last = std::move(r);
   }
@@ -131,6 +158,7 @@ int run_boolean_bench(const BenchArgs& args) {
   j["degenerate_segments"] = last->degenerate.segments.size();
   j["degenerate_points"] = last->degenerate.points.size();
   j["area"] = to_exact_string(area(result));
+  heap.report(j);
   std::cout << j.dump() << '\n';
   return kExitOk;
 }
@@ -149,16 +177,19 @@ int run_bench(const BenchArgs& args) {
   sum_options.tight_set = args.tight;
   std::vector<double> ms;
   std::optional<SumResult> last;
+  HeapPeak heap(args.heap);
   Stage timing("timing", "run");
   for (int i = 0; i < args.repeat; ++i) {
     timing.at(static_cast<std::size_t>(i) + 1, static_cast<std::size_t>(args.repeat));
     Stopwatch clock;
-    auto result = sum_inputs(in.mapping, sum_options);
+    auto result = heap.run([&] { return sum_inputs(in.mapping, sum_options); });
     ms.push_back(clock.milliseconds());
     if (!result) return report(name_operand(result.error(), in));
     last = std::move(result).value();
   }
-  std::cout << measurements(args, options.value(), in, ms, *last).dump() << '\n';
+  nlohmann::ordered_json j = measurements(args, options.value(), in, ms, *last);
+  heap.report(j);
+  std::cout << j.dump() << '\n';
   return kExitOk;
 }
 
@@ -178,6 +209,9 @@ Command add_bench_command(CLI::App& app) {
       ->type_name("K")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  cmd->add_flag("--heap", args->heap,
+                "Also report heap_peak_bytes: the most heap the computation held at once, beyond its inputs (counted by "
+                "this binary's allocator, GMP's included; the largest over the repeats; the timings then include the counting)");
   cmd->add_flag("--tight", args->tight, "Time the sum with its tight set (ms_tight: the tight set's own part)");
   cmd->add_option("--op", args->op, "Time the Boolean operation NAME (union, intersection, difference, xor) instead of the sum")
       ->type_name("NAME");

@@ -8,6 +8,7 @@
 #include <gmp.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -19,10 +20,17 @@ namespace {
 std::atomic<bool> enabled{false};
 thread_local long long live_bytes = 0;  // trivially initialised: safe in any allocation, at any time
 thread_local long long baseline_bytes = 0;
+thread_local long long peak_bytes = 0;  // the most live_bytes has been since the innermost baseline
+
+void note_peak() {
+  if (live_bytes > peak_bytes) peak_bytes = live_bytes;
+}
 
 void count_in(void* p) {
-  if (p != nullptr && enabled.load(std::memory_order_relaxed))
+  if (p != nullptr && enabled.load(std::memory_order_relaxed)) {
     live_bytes += static_cast<long long>(malloc_usable_size(p));
+    note_peak();
+  }
 }
 
 void count_out(void* p) {
@@ -70,7 +78,10 @@ void* gmp_reallocate(void* old, std::size_t, std::size_t n) {
   const long long before = old != nullptr ? static_cast<long long>(malloc_usable_size(old)) : 0;
   void* p = std::realloc(old, n);
   if (p == nullptr) std::abort();
-  if (enabled.load(std::memory_order_relaxed)) live_bytes += static_cast<long long>(malloc_usable_size(p)) - before;
+  if (enabled.load(std::memory_order_relaxed)) {
+    live_bytes += static_cast<long long>(malloc_usable_size(p)) - before;
+    note_peak();
+  }
   return p;
 }
 
@@ -88,8 +99,19 @@ std::size_t thread_heap_bytes() {
   return n > 0 ? static_cast<std::size_t>(n) : 0;
 }
 
-HeapBaseline::HeapBaseline() : previous_(baseline_bytes) { baseline_bytes = live_bytes; }
-HeapBaseline::~HeapBaseline() { baseline_bytes = previous_; }
+std::size_t thread_heap_peak() {
+  const long long n = peak_bytes - baseline_bytes;
+  return n > 0 ? static_cast<std::size_t>(n) : 0;
+}
+
+HeapBaseline::HeapBaseline() : previous_(baseline_bytes), previous_peak_(peak_bytes) {
+  baseline_bytes = live_bytes;
+  peak_bytes = live_bytes;
+}
+HeapBaseline::~HeapBaseline() {
+  baseline_bytes = previous_;
+  peak_bytes = std::max(peak_bytes, previous_peak_);
+}
 
 }  // namespace msum::cli
 

@@ -16,8 +16,12 @@ void enable_heap_accounting();
 /// A Budget's MemoryProbe: it is called on the thread doing the work.
 std::size_t thread_heap_bytes();
 
-/// Makes "now" the zero of thread_heap_bytes() on this thread while it lives (restores the
-/// previous zero after).
+/// The most thread_heap_bytes() has been since the innermost live HeapBaseline of the thread was
+/// made: the peak of what a computation run inside it allocated (msum bench --heap).
+std::size_t thread_heap_peak();
+
+/// Makes "now" the zero of thread_heap_bytes() and of thread_heap_peak() on this thread while it
+/// lives (restores the previous zero after).
 class HeapBaseline {
  public:
   HeapBaseline();
@@ -26,7 +30,7 @@ class HeapBaseline {
   HeapBaseline& operator=(const HeapBaseline&) = delete;
 
  private:
-  long long previous_;
+  long long previous_, previous_peak_;
 };
 
 }  // namespace msum::cli

@@ -36,6 +36,17 @@ for m in reduced-convolution full-convolution; do
   run bench "$TMP/l.dat" "$TMP/half.dat" --method $m --repeat 3; expect_rc 0 "bench --method $m"
   check 3 21/4 "bench --method $m"
 done
+# --heap: the computation's peak heap, larger for the larger pair, and absent without the flag.
+heap_of() { python3 -c 'import json,sys; d=json.loads(open(sys.argv[1]).read()); print(d.get("heap_peak_bytes", -1))' "$TMP/out"; }
+run bench "$TMP/l.dat" "$TMP/half.dat" --repeat 2 --heap; expect_rc 0 "bench --heap"
+small=$(heap_of)
+run bench "$DATA/cgal/bench/comb.dat:1" "$DATA/cgal/bench/comb.dat:2" --repeat 2 --heap --method decomposition; expect_rc 0 "bench --heap comb"
+large=$(heap_of)
+[ "$small" -gt 0 ] && [ "$large" -gt "$small" ] || fail "bench --heap: heap_peak_bytes $small (L + square), $large (comb)"
+run bench "$TMP/l.dat" "$TMP/half.dat" --op union --heap --repeat 2; expect_rc 0 "bench --op union --heap"
+[ "$(heap_of)" -gt 0 ] || fail "bench --op union --heap: no heap_peak_bytes"
+run bench "$TMP/l.dat" "$TMP/half.dat" --repeat 1
+[ "$(heap_of)" = -1 ] || fail "heap_peak_bytes without --heap"
 run bench "$TMP/l.dat" "$TMP/half.dat" --decomposition none; expect_rc 2 "bench of a decomposition that cannot take the input"
 [ -s "$TMP/out" ] && fail "no JSON when the bench fails"
 finish

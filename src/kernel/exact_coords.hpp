@@ -60,6 +60,10 @@ class ExactCoords {
   /// read-only view of a small coordinate over 1 (shallow copies of the mpz views).
   mpq_srcptr q(int axis) const { return rational_[axis] ? rational_[axis] : &small_q_[axis]; }
 
+  /// The point (xn / xd, yn / yd), fractions already in lowest terms, xd, yd > 0 (the kernel's
+  /// fixed-width constructions; a small point when both are small integers).
+  static RatPoint from_fractions(Int128 xn, Int128 xd, Int128 yn, Int128 yd);
+
  private:
   mpz_srcptr view(int slot, std::int64_t v);
 

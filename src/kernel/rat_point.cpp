@@ -205,6 +205,22 @@ RatPoint::RatPoint(mpq_class x, mpq_class y, Canonical) {
   }
 }
 
+namespace detail {
+RatPoint ExactCoords::from_fractions(Int128 xn, Int128 xd, Int128 yn, Int128 yd) {
+  if (xd == 1 && yd == 1 && xn > -kSmallLimit && xn < kSmallLimit && yn > -kSmallLimit && yn < kSmallLimit) {
+    return RatPoint(Point{static_cast<Coord>(xn), static_cast<Coord>(yn)});
+  }
+  RatPoint p;
+  // Each conversion rounds (2^-53 relative) and so does the division: within 2^-51 of x.
+  // Magnitudes are at least 2^-126 (denominators below 2^126): normal doubles.
+  p.fx_ = static_cast<double>(xn) / static_cast<double>(xd);
+  p.fy_ = static_cast<double>(yn) / static_cast<double>(yd);
+  p.rep_ = RatPoint::Rational::make(xn, xd, yn, yd);
+  p.small_ = false;
+  return p;
+}
+}  // namespace detail
+
 RatPoint RatPoint::homogeneous(Int128 x, Int128 y, Int128 w) {
   MSUM_CHECK(w != 0);
   if (w < 0) {
@@ -280,8 +296,49 @@ mpq_class add_axis(const detail::ExactCoords& a, const detail::ExactCoords& b, i
   return r;
 }
 
+// v when |v| < 2^62 fits one limb.
+bool fits62(mpz_srcptr z, std::int64_t& v) {
+  if (mpz_size(z) > 1) return false;
+  const mp_limb_t m = mpz_getlimbn(z, 0);  // 0 for z = 0
+  if ((m >> 62) != 0) return false;
+  v = mpz_sgn(z) < 0 ? -static_cast<std::int64_t>(m) : static_cast<std::int64_t>(m);
+  return true;
+}
+
+// One coordinate of a + sign * b as num / den in lowest terms, when every integer of both is
+// below 2^62: mpq_add's algorithm (canonical inputs give a canonical result) in fixed width.
+// g = gcd(ad, bd); t = an (bd / g) + sign bn (ad / g) (< 2^125); with g2 = gcd(t, g), the sum is
+// (t / g2) / ((ad / g) (bd / g2)) (den < 2^124). False when some integer is wider.
+bool add_axis_small(const detail::ExactCoords& a, const detail::ExactCoords& b, int axis, int sign, Int128& num,
+                    Int128& den) {
+  std::int64_t an, ad, bn, bd;
+  if (!fits62(a.num(axis), an) || !fits62(a.den(axis), ad) || !fits62(b.num(axis), bn) || !fits62(b.den(axis), bd)) {
+    return false;
+  }
+  const auto g = static_cast<std::int64_t>(binary_gcd(static_cast<std::uint64_t>(ad), static_cast<std::uint64_t>(bd)));
+  const Int128 t = Int128{an} * (bd / g) + Int128{sign} * bn * (ad / g);
+  if (t == 0) {
+    num = 0;
+    den = 1;
+    return true;
+  }
+  std::int64_t g2 = 1;
+  if (g != 1) {
+    const UInt128 mt = t < 0 ? -static_cast<UInt128>(t) : static_cast<UInt128>(t);
+    const auto r = static_cast<std::uint64_t>(mt % static_cast<UInt128>(g));
+    g2 = r == 0 ? g : static_cast<std::int64_t>(binary_gcd(r, static_cast<std::uint64_t>(g)));
+  }
+  num = g2 == 1 ? t : t / g2;
+  den = Int128{ad / g} * (bd / g2);
+  return true;
+}
+
 RatPoint add(const RatPoint& a, const RatPoint& b, int sign) {
   const detail::ExactCoords ea(a), eb(b);
+  Int128 xn, xd, yn, yd;
+  if (add_axis_small(ea, eb, 0, sign, xn, xd) && add_axis_small(ea, eb, 1, sign, yn, yd)) {
+    return detail::ExactCoords::from_fractions(xn, xd, yn, yd);
+  }
   return RatPoint(add_axis(ea, eb, 0, sign), add_axis(ea, eb, 1, sign), RatPoint::Canonical{});
 }
 

@@ -2,7 +2,9 @@
 // Unit tests of RatPoint: construction, canonical form, the small-integer boundary at 2^36, +/-, to_string.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <random>
 
 #include "msum/error.hpp"
 #include "msum/kernel.hpp"
@@ -241,6 +243,44 @@ TEST(RatPoint, EqualityIgnoresRepresentation) {
   EXPECT_EQ(RatPoint(Point{5, 5}), RatPoint(mpq_class(10, 2), mpq_class(15, 3)));
   EXPECT_FALSE(RatPoint(Point{5, 5}) == RatPoint(mpq_class(11, 2), mpq_class(5)));
   EXPECT_FALSE(RatPoint(Point{5, 5}) == RatPoint(Point{5, 6}));
+}
+
+// Sums and differences of rational points against GMP's mpq arithmetic, across the fixed-width
+// path's boundary (every integer below 2^62) and on either side of it: denominators sharing
+// factors or coprime, results that reduce to integers, to small points, and to 0.
+TEST(RatPoint, RationalSumsAgreeWithGmpAcrossTheFixedWidthBoundary) {
+  std::mt19937_64 rng(62);
+  auto random_fraction = [&](int bits) {
+    const mpz_class den = (mpz_class(rng() >> (64 - std::min(bits, 63))) | 1) * (rng() % 3 == 0 ? 6 : 1);
+    mpz_class num(static_cast<long>(rng() >> (64 - std::min(bits, 62))));
+    if (bits > 63) num *= mpz_class(static_cast<unsigned long>(rng()));  // beyond 62 bits
+    if (rng() % 2) num = -num;
+    mpq_class v(num, den == 0 ? mpz_class(1) : den);
+    v.canonicalize();
+    return v;
+  };
+  for (int k = 0; k < 4000; ++k) {
+    const int bits = std::array<int, 5>{20, 40, 61, 62, 90}[k % 5];
+    const mpq_class ax = random_fraction(bits), ay = random_fraction(bits), bx = random_fraction(61), by = random_fraction(bits);
+    const RatPoint a(ax, ay), b(bx, by);
+    const RatPoint sum = a + b, diff = a - b, zero = a - a;
+    ASSERT_EQ(sum.x(), mpq_class(ax + bx)) << ax << " + " << bx;
+    ASSERT_EQ(sum.y(), mpq_class(ay + by));
+    ASSERT_EQ(diff.x(), mpq_class(ax - bx));
+    ASSERT_EQ(diff.y(), mpq_class(ay - by));
+    ASSERT_TRUE(zero.is_small());
+    ASSERT_EQ(zero, RatPoint(Point{0, 0}));
+    // The doubles within the documented bound, the small form exactly when it applies.
+    for (const RatPoint* p : {&sum, &diff}) {
+      ASSERT_LE(std::fabs(p->fx() - p->x().get_d()), std::ldexp(std::fabs(p->x().get_d()), -51));
+      const bool small_ints = p->x().get_den() == 1 && p->y().get_den() == 1 && abs(p->x().get_num()) < kSmallLimit &&
+                              abs(p->y().get_num()) < kSmallLimit;
+      ASSERT_EQ(p->is_small(), small_ints);
+    }
+  }
+  // A sum of fractions that reduces to a small integer point.
+  EXPECT_TRUE((RatPoint(q(1, 3), q(5, 6)) + RatPoint(q(2, 3), q(1, 6))).is_small());
+  EXPECT_EQ(RatPoint(q(1, 3), q(5, 6)) + RatPoint(q(2, 3), q(1, 6)), RatPoint(Point{1, 1}));
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ namespace msum {
 
 /// Exact Minkowski sum of two convex pieces by merging their edge sequences by angle, O(m + n).
 /// The result is counter-clockwise, strictly convex (collinear vertices removed) and starts at
-/// its lexicographically smallest vertex.
+/// its lexicographically smallest vertex. `b` may also be a segment, given as its two distinct
+/// ends: the sum is `a` swept along it.
 ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b);
 
 enum class SumMethod { Auto, Decomposition, ReducedConvolution, FullConvolution };
@@ -150,6 +151,26 @@ Result<SumResult> minkowski_sum(const RatPolygonSet& p, const RatPolygonSet& q, 
 /// The union of convex pieces (each counter-clockwise), by the arrangement algorithm: build the
 /// arrangement of all their edges, give every face its coverage count, and return the boundary
 /// of the covered region as canonical polygons with holes. Fills the arrangement fields of stats.
+/// An operand without interior: the point a (when b == a) or the segment [a, b] (a point robot,
+/// a rod translating among polygonal obstacles).
+struct PointOrSegment {
+  RatPoint a, b;
+  bool is_point() const { return a == b; }
+};
+
+/// P + q for a polygon set P and a point or a segment q, exactly. A point translates P. For a
+/// segment, P's members are first united (Boolean union: members may overlap or share edges),
+/// the union is cut into convex pieces by horizontal slab chords (src/decompose/rational_slab.hpp),
+/// each piece is summed with [a, b] (convex_sum: a piece and a two-vertex "polygon", O(piece size)),
+/// and the sums are united by options.union_method; the decomposition and method options are
+/// otherwise ignored (stats.method_run is Decomposition, the decompositions Slab). The tight set
+/// (options.tight_set) is T = int(P + q) \ (int(P) + q): placements z where the segment z - q lies
+/// in P's closure without meeting its interior yet every placement nearby meets it (a rod in a
+/// crack exactly its own width: zero); it is decided per candidate by an exact test of z - q
+/// against int(P), since the pieces' interiors miss the chords between pieces. A point has T = {}.
+/// P must be valid (from_rat_rings).
+Result<SumResult> minkowski_sum(const RatPolygonSet& p, const PointOrSegment& q, const SumOptions& options = {});
+
 std::vector<RatPolygonWithHoles> union_of_convex(const std::vector<ConvexPiece>& pieces, SumStats* stats = nullptr,
                                                  std::vector<std::pair<RatPoint, RatPoint>>* edges = nullptr);
 

@@ -26,8 +26,11 @@ std::size_t lowest_vertex(const RatRing& r) {
 }  // namespace
 
 ConvexPiece convex_sum(const ConvexPiece& a_in, const ConvexPiece& b_in) {
-  const RatRing a = without_straight_vertices(a_in), b = without_straight_vertices(b_in);
-  MSUM_CHECK(a.size() >= 3 && b.size() >= 3);
+  // A two-vertex b is a segment: its two edges run there and back (angles in [0, pi) and
+  // [pi, 2 pi) from its lowest end), which the merge below takes as any other edge sequence.
+  const RatRing a = without_straight_vertices(a_in);
+  const RatRing b = b_in.size() == 2 ? b_in : without_straight_vertices(b_in);
+  MSUM_CHECK(a.size() >= 3 && (b.size() >= 3 || (b.size() == 2 && !(b[0] == b[1]))));
   const std::size_t sa = lowest_vertex(a), sb = lowest_vertex(b);
   const std::size_t na = a.size(), nb = b.size();
   ConvexPiece out;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <vector>
 
 #include "msum/arrangement.hpp"
@@ -39,6 +40,11 @@ TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum,
 /// sums are made only near the points tested (for the reduced convolution, which makes no sums).
 TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& pieces_p,
                           const std::vector<ConvexPiece>& pieces_q, bool both_ways_only);
+
+/// The tight set of the arrangement of `sums`, convex sums whose union is P + Q, when their
+/// interiors do not make up int(P) + Q (an operand without interior): in_c(z) decides whether z
+/// lies in int(P) + Q, after the cheap exclusion of points strictly inside some sum.
+TightSet tight_set_of_convex(const std::vector<ConvexPiece>& sums, const std::function<bool(const RatPoint&)>& in_c);
 
 /// What `auto` runs on a grid pair (src/sum/auto_method.cpp): one convex sum for two convex
 /// polygons; otherwise reduced convolution, or the small-side angle-bisector decomposition where

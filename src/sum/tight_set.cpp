@@ -251,6 +251,18 @@ TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum,
   return tight_of_map(map, std::move(c), [&](const RatPoint& z) { return sums.inside_some_sum(z); });
 }
 
+TightSet tight_set_of_convex(const std::vector<ConvexPiece>& sums, const std::function<bool(const RatPoint&)>& in_c) {
+  if (sums.empty()) return {};
+  std::vector<const RatRing*> rings;
+  for (const ConvexPiece& p : sums) rings.push_back(&p);
+  const Arrangement arr(rings, /*keep_cancelled=*/true);
+  std::vector<char> covered(arr.faces().size());
+  for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = arr.winding(f, 0) > 0;
+  const PieceGrid grid(sums);
+  return tight_of_map(arr, candidates_of(arr, covered, false),
+                      [&](const RatPoint& z) { return grid.inside_some_piece(z) || in_c(z); });
+}
+
 }  // namespace detail
 
 TightSet tight_set_of_convex(const std::vector<ConvexPiece>& pieces) {

@@ -38,8 +38,47 @@ void add_input_options(CLI::App& command, InputOptions& o) {
 
 namespace {
 
+// Two inputs, one of them a point or a segment: the other's polygons validated in input units.
+Error input_error(const std::string& file, std::string message, ErrorCode code) {
+  Error e;
+  e.code = code;
+  e.file = file;
+  e.message = std::move(message);
+  return e;
+}
+
+Result<Inputs> point_or_segment_inputs(Inputs in) {
+  const std::size_t k = in.parsed[0].points.empty() ? 1 : 0;
+  const ParsedInput& operand = in.parsed[k];
+  const ParsedInput& other = in.parsed[1 - k];
+  if (!other.points.empty()) {
+    return input_error(other.file, "both inputs are points or segments: at least one must be a polygon set",
+                       ErrorCode::Unsupported);
+  }
+  if (other.polygons.empty()) return input_error(other.file, "no polygon in the input", ErrorCode::EmptyRing);
+  PointOrSegmentInputs out;
+  out.operand_input = k;
+  out.operand = {operand.points.front(), operand.points.back()};
+  for (std::size_t p = 0; p < other.polygons.size(); ++p) {
+    Result<RatPolygonWithHoles> polygon = from_rat_rings(other.polygons[p]);
+    if (!polygon) {
+      Error e = polygon.error();
+      e.file = other.file;
+      e.polygon = static_cast<int>(p);
+      return e;
+    }
+    out.polygons.push_back(std::move(polygon).value());
+  }
+  in.point_or_segment = std::move(out);
+  return in;
+}
+
 // Maps the parsed inputs of `in` onto one grid (or the rational path) and validates them.
 Result<Inputs> map_parsed(Inputs in, const InputOptions& o, const LoadOptions& load, bool print_notes) {
+  if (load.allow_point_or_segment && in.parsed.size() == 2 &&
+      (!in.parsed[0].points.empty() || !in.parsed[1].points.empty())) {
+    return point_or_segment_inputs(std::move(in));
+  }
   std::vector<const ParsedInput*> all;
   for (const ParsedInput& p : in.parsed) all.push_back(&p);
   InputMappingOptions options;

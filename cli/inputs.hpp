@@ -4,10 +4,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "msum/io.hpp"
+#include "msum/sum.hpp"
 
 namespace msum::cli {
 
@@ -23,9 +25,18 @@ struct InputOptions {
 /// --scale, --snap, --feature and --path.
 void add_input_options(CLI::App& command, InputOptions& options);
 
+/// A sum with an operand without interior (LoadOptions::allow_point_or_segment): that operand
+/// and the other input's polygons, validated, both in input units (no grid: the exact path).
+struct PointOrSegmentInputs {
+  std::size_t operand_input = 0;  ///< which input is the point or segment (the other has the polygons)
+  PointOrSegment operand;
+  RatPolygonSet polygons;
+};
+
 struct Inputs {
   std::vector<ParsedInput> parsed;
-  InputMapping mapping;  ///< one mapping for all inputs (their sum lives on one grid)
+  InputMapping mapping;  ///< one mapping for all inputs (their sum lives on one grid); empty with point_or_segment
+  std::optional<PointOrSegmentInputs> point_or_segment;  ///< set when one input is a point or a segment
   double ms_read = 0;    ///< parsing, grid choice and validation
   /// What the readers repaired and why the rational path was taken, one sentence each (load_texts
   /// collects them; load_inputs prints them on stderr as notes instead).
@@ -34,6 +45,8 @@ struct Inputs {
 
 struct LoadOptions {
   bool common_offset = false;  ///< msum boolean: one translation for both inputs
+  /// msum sum: one of two inputs may be a point or a segment (then Inputs::point_or_segment, no mapping).
+  bool allow_point_or_segment = false;
 };
 
 /// Reads every spec, maps them all at once (map_inputs) and validates. Errors name the file. On

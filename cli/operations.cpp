@@ -9,6 +9,7 @@
 namespace msum::cli {
 
 Result<SumResult> compute_sum(const Inputs& in, const SumOptions& options) {
+  if (in.point_or_segment) return minkowski_sum(in.point_or_segment->polygons, in.point_or_segment->operand, options);
   auto result = sum_inputs(in.mapping, options);
   if (!result) return name_operand(result.error(), in);
   return result;

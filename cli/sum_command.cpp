@@ -34,8 +34,15 @@ struct SumArgs {
 // Results of sum_inputs are in input units already.
 SvgScene make_scene(const Inputs& in, const SumResult& r, const std::vector<RatPolygonWithHoles>& sum) {
   SvgScene scene;
-  scene.p = input_polygons(in.mapping, 0);
-  scene.q = input_polygons(in.mapping, 1);
+  if (const std::optional<PointOrSegmentInputs>& d = in.point_or_segment) {
+    // The point or segment drawn as a ring of one or two vertices.
+    const RatPolygonSet operand{{d->operand.is_point() ? RatRing{d->operand.a} : RatRing{d->operand.a, d->operand.b}, {}}};
+    scene.p = d->operand_input == 0 ? operand : d->polygons;
+    scene.q = d->operand_input == 0 ? d->polygons : operand;
+  } else {
+    scene.p = input_polygons(in.mapping, 0);
+    scene.q = input_polygons(in.mapping, 1);
+  }
   scene.pieces_p = r.pieces_p;
   scene.pieces_q = r.pieces_q;
   scene.sum = sum;
@@ -63,10 +70,12 @@ int run_sum(const SumArgs& args) {
   if (!options) return report(options.error());
   auto format = choose_format(args.format, args.output, Format::Dat);
   if (!format) return report(format.error());
-  auto inputs = load_inputs({args.a, args.b}, args.input);
+  LoadOptions load;
+  load.allow_point_or_segment = true;
+  auto inputs = load_inputs({args.a, args.b}, args.input, load);
   if (!inputs) return report(inputs.error());
   const Inputs& in = inputs.value();
-  if (args.input.snap) report_snapping(in);
+  if (args.input.snap && !in.point_or_segment) report_snapping(in);
 
   SumOptions sum_options = options.value();
   sum_options.keep_details = format.value() == Format::Svg || !args.svg.empty();
@@ -109,7 +118,8 @@ Command add_sum_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("sum", "Minkowski sum A + B of two polygon files");
   cmd->footer(
       "Input files: .dat (CGAL text format), .wkt, .geojson/.json; FILE:1 / FILE:2 select a polygon of a\n"
-      "two-polygon .dat file. Both inputs are put on one common grid (scaled, and translated where that\n"
+      "two-polygon .dat file. One input may be a point or a segment (WKT POINT or a two-point LINESTRING,\n"
+      "GeoJSON Point or LineString): a point robot or a rod, summed exactly in input units. Both inputs are put on one common grid (scaled, and translated where that\n"
       "keeps them in range), else summed on the exact rational path; output is in the units of the files.\n"
       "Example: msum sum robot.dat room.dat --format svg -o sum.svg");
   cmd->add_option("A", args->a, "First polygon file (P)")->required()->type_name("FILE");

@@ -26,6 +26,24 @@ std::string describe_input(const InputMapping& m, std::size_t i) {
          ", " + count(input_hole_count(m, i), "hole", "holes");
 }
 
+// Input i of a sum with a point or segment operand.
+std::string describe_input(const PointOrSegmentInputs& in, std::size_t i) {
+  if (i == in.operand_input) {
+    const PointOrSegment& q = in.operand;
+    return q.is_point() ? "the point " + to_exact_string(q.a.x()) + " " + to_exact_string(q.a.y())
+                        : "the segment " + to_exact_string(q.a.x()) + " " + to_exact_string(q.a.y()) + " to " +
+                              to_exact_string(q.b.x()) + " " + to_exact_string(q.b.y());
+  }
+  std::size_t vertices = 0, holes = 0;
+  for (const RatPolygonWithHoles& p : in.polygons) {
+    vertices += p.outer.size();
+    holes += p.holes.size();
+    for (const RatRing& h : p.holes) vertices += h.size();
+  }
+  return count(in.polygons.size(), "polygon", "polygons") + ", " + count(vertices, "vertex", "vertices") + ", " +
+         count(holes, "hole", "holes");
+}
+
 // The method asked for and, for auto, the one that ran ("auto: reduced-convolution").
 std::string describe_method(const SumOptions& o, const SumStats& st) {
   std::string text(to_string(o.method));
@@ -82,16 +100,23 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   const SumStats& st = *s.stats;
   const auto& polygons = *s.output;
   const char* names[] = {"P", "Q"};
-  for (std::size_t i = 0; i < s.specs.size() && i < 2; ++i)
-    out << "  " << names[i] << "            " << s.specs[i] << ": " << describe_input(s.inputs->mapping, i) << '\n';
+  const std::optional<PointOrSegmentInputs>& degenerate = s.inputs->point_or_segment;
+  for (std::size_t i = 0; i < s.specs.size() && i < 2; ++i) {
+    out << "  " << names[i] << "            " << s.specs[i] << ": "
+        << (degenerate ? describe_input(*degenerate, i) : describe_input(s.inputs->mapping, i)) << '\n';
+  }
   const InputMapping& m = s.inputs->mapping;
-  if (m.path == SumPath::Grid) {
+  if (degenerate) {
+    out << "  grid         none: a point or a segment operand is summed exactly in input units\n";
+  } else if (m.path == SumPath::Grid) {
     out << "  grid         scale 10^" << m.grid.scale_exponent << (m.grid.snapped ? ", snapped" : ", exact")
         << (m.translated() ? ", translated" : "") << '\n';
   } else {
     out << "  grid         none: exact rational path\n";
   }
-  if (st.path == SumPath::Rational) out << "  path         rational (slab pieces of its own; decomposition options ignored)\n";
+  if (st.path == SumPath::Rational && !degenerate) {
+    out << "  path         rational (slab pieces of its own; decomposition options ignored)\n";
+  }
   out << "  method       " << describe_method(*s.options, st) << '\n';
   if (st.method_run == SumMethod::Decomposition) {
     out << "  pieces       P " << st.pieces_p << ", Q " << st.pieces_q << "; "

@@ -23,6 +23,10 @@ struct ParsedInput {
   /// What the reader repaired and the user should hear about, one sentence each, located like an
   /// error ("a.wkt: polygon 0, ring 1: ..."); the CLI prints them on stderr as notes.
   std::vector<std::string> notes;
+  /// Instead of polygons, an operand without interior: one point (WKT POINT, GeoJSON Point) or
+  /// the two ends of a segment (a LINESTRING / LineString of two positions). Only a sum with a
+  /// polygon set takes one (minkowski_sum with a PointOrSegment); map_inputs refuses it.
+  std::vector<RatPoint> points;
 };
 
 struct ParseOptions {

@@ -288,6 +288,7 @@ Error invalid_polygon(const ParsedInput& input, std::size_t p, const GridMapping
 }  // namespace
 
 Result<PolygonSet> to_polygon_set(const ParsedInput& input, const GridMapping& mapping) {
+  if (!input.points.empty()) return detail::read_error(input.file, "a point or a segment (an operand without interior) is only summed with a polygon set (msum sum)", -1, -1, -1, ErrorCode::Unsupported);
   if (input.polygons.empty()) return detail::read_error(input.file, "no polygon in the input", -1, -1, -1, ErrorCode::EmptyRing);
   std::vector<PolygonWithHoles> out;
   out.reserve(input.polygons.size());
@@ -441,6 +442,7 @@ bool InputMapping::translated() const {
 Result<InputMapping> map_inputs(const std::vector<const ParsedInput*>& inputs, const InputMappingOptions& options) {
   InputMapping out;
   for (const ParsedInput* in : inputs) {
+    if (!in->points.empty()) return detail::read_error(in->file, "a point or a segment (an operand without interior) is only summed with a polygon set (msum sum)", -1, -1, -1, ErrorCode::Unsupported);
     if (in->polygons.empty()) return detail::read_error(in->file, "no polygon in the input", -1, -1, -1, ErrorCode::EmptyRing);
   }
   Result<GridMapping> grid = choose_grid(inputs, options.grid);

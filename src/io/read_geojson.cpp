@@ -121,7 +121,7 @@ class GeoJsonReader {
     out.file = file_;
     out.format = ".geojson";
     if (auto e = read_object(root, "$", out)) return *e;
-    if (out.polygons.empty()) return fail("no polygon in the file", -1, -1, -1, ErrorCode::EmptyRing);
+    if (out.polygons.empty() && out.points.empty()) return fail("no polygon in the file", -1, -1, -1, ErrorCode::EmptyRing);
     return out;
   }
 
@@ -180,7 +180,48 @@ class GeoJsonReader {
       }
       return std::nullopt;
     }
-    return fail("geometry type '" + t + "' at " + path + " is not supported (Polygon or MultiPolygon)");
+    if (t == "Point" || t == "LineString") {
+      // An operand without interior: a point, or a segment given by two positions.
+      const Node* c = n.member("coordinates");
+      std::string cpath = path + ".coordinates";
+      if (auto e = expect(c, Node::Kind::Array, cpath)) return e;
+      if (t == "Point") {
+        RatPoint q;
+        if (auto e = read_position(*c, cpath, -1, -1, -1, q)) return e;
+        out.points.push_back(std::move(q));
+        return std::nullopt;
+      }
+      if (c->items.size() != 2) {
+        return fail("a LineString operand is a segment: exactly two positions at " + cpath + ", found " +
+                        std::to_string(c->items.size()),
+                    -1, -1, -1, ErrorCode::Unsupported);
+      }
+      for (std::size_t v = 0; v < 2; ++v) {
+        RatPoint q;
+        if (auto e = read_position(c->items[v], cpath + "[" + std::to_string(v) + "]", -1, -1, static_cast<int>(v), q)) return e;
+        out.points.push_back(std::move(q));
+      }
+      return std::nullopt;
+    }
+    return fail("geometry type '" + t + "' at " + path +
+                " is not supported (Polygon or MultiPolygon; Point or a two-position LineString as an operand without interior)");
+  }
+
+  // A position [x, y] (a third coordinate, altitude, is ignored), read exactly.
+  std::optional<Error> read_position(const Node& pos, const std::string& vpath, int p, int ri, int vi, RatPoint& out) {
+    if (auto e = expect(&pos, Node::Kind::Array, vpath, p, ri, vi)) return e;
+    if (pos.items.size() < 2) return fail("position " + vpath + " has fewer than two coordinates", p, ri, vi);
+    mpq_class xy[2];
+    for (int k = 0; k < 2; ++k) {
+      const Node& c = pos.items[static_cast<std::size_t>(k)];
+      std::string cpath = vpath + "[" + std::to_string(k) + "]";
+      if (auto e = expect(&c, Node::Kind::Number, cpath, p, ri, vi)) return e;
+      ExactNumber x = parse_exact_number(c.text);
+      if (!x.value) return fail("number '" + token_excerpt(c.text) + "' at " + cpath + ": " + x.problem, p, ri, vi, x.code);
+      xy[k] = std::move(*x.value);
+    }
+    out = RatPoint(std::move(xy[0]), std::move(xy[1]));
+    return std::nullopt;
   }
 
   std::optional<Error> read_polygon(const Node& n, const std::string& path, ParsedInput& out) {
@@ -195,20 +236,9 @@ class GeoJsonReader {
       RatRing out_ring;
       for (std::size_t v = 0; v < ring.items.size(); ++v) {
         const int vi = static_cast<int>(v);
-        const Node& pos = ring.items[v];
-        std::string vpath = rpath + "[" + std::to_string(v) + "]";
-        if (auto e = expect(&pos, Node::Kind::Array, vpath, p, ri, vi)) return e;
-        if (pos.items.size() < 2) return fail("position " + vpath + " has fewer than two coordinates", p, ri, vi);
-        mpq_class xy[2];
-        for (int k = 0; k < 2; ++k) {
-          const Node& c = pos.items[static_cast<std::size_t>(k)];
-          std::string cpath = vpath + "[" + std::to_string(k) + "]";
-          if (auto e = expect(&c, Node::Kind::Number, cpath, p, ri, vi)) return e;
-          ExactNumber x = parse_exact_number(c.text);
-          if (!x.value) return fail("number '" + token_excerpt(c.text) + "' at " + cpath + ": " + x.problem, p, ri, vi, x.code);
-          xy[k] = std::move(*x.value);
-        }
-        out_ring.emplace_back(std::move(xy[0]), std::move(xy[1]));  // a third coordinate (altitude) is ignored
+        RatPoint q;
+        if (auto e = read_position(ring.items[v], rpath + "[" + std::to_string(v) + "]", p, ri, vi, q)) return e;
+        out_ring.push_back(std::move(q));
       }
       if (!drop_closing_vertex(out_ring)) {
         return fail("ring " + rpath + " is not closed: its last position must repeat the first", p, ri,

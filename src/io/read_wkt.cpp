@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Reader for WKT POLYGON and MULTIPOLYGON (2D), with exact decimal coordinates.
+// Reader for WKT POLYGON and MULTIPOLYGON (2D), with exact decimal coordinates; also POINT and a
+// LINESTRING of two points, the operands without interior of a sum (a point or a rod).
 //
 // Grammar (keywords case-insensitive, an optional EWKT "SRID=n;" prefix is skipped):
 //   geometry := POLYGON body | MULTIPOLYGON ( EMPTY | '(' body {',' body} ')' )
@@ -62,8 +63,9 @@ class WktReader {
     ParsedInput& out = out_;
     if (at_end()) return fail("file is empty: expected POLYGON or MULTIPOLYGON");
     std::string kind = upper(tokens_[pos_].text);
-    if (kind != "POLYGON" && kind != "MULTIPOLYGON") {
-      return fail("expected POLYGON or MULTIPOLYGON, found '" + std::string(tokens_[pos_].text) + "' " + where());
+    if (kind != "POLYGON" && kind != "MULTIPOLYGON" && kind != "POINT" && kind != "LINESTRING") {
+      return fail("expected POLYGON or MULTIPOLYGON (or POINT, or a LINESTRING of two points), found '" +
+                  std::string(tokens_[pos_].text) + "' " + where());
     }
     ++pos_;
     if (!at_end()) {
@@ -71,6 +73,21 @@ class WktReader {
       if (dim == "Z" || dim == "M" || dim == "ZM") {
         return fail("only 2D coordinates are supported, found " + kind + " " + dim + " " + where());
       }
+    }
+    if (kind == "POINT" || kind == "LINESTRING") {
+      if (take_empty()) return fail("the geometry is EMPTY: no point to read", -1, -1, -1, ErrorCode::EmptyRing);
+      RatRing points;
+      if (auto e = read_coordinates(0, 0, points)) return *e;
+      const std::size_t want = kind == "POINT" ? 1 : 2;
+      if (points.size() != want) {
+        return fail(kind == "POINT" ? "a POINT has exactly one position"
+                                    : "a LINESTRING operand is a segment: exactly two points, found " +
+                                          std::to_string(points.size()),
+                    -1, -1, -1, ErrorCode::Unsupported);
+      }
+      if (!at_end()) return fail("unexpected '" + std::string(tokens_[pos_].text) + "' after the geometry " + where());
+      out.points = std::move(points);
+      return std::move(out_);
     }
     if (kind == "POLYGON") {
       std::vector<RatRing> rings;
@@ -138,6 +155,20 @@ class WktReader {
 
   std::optional<Error> read_ring(int polygon, int r, RatRing& ring) {
     if (take_empty()) return std::nullopt;
+    if (auto e = read_coordinates(polygon, r, ring)) return e;
+    if (!drop_closing_vertex(ring)) {
+      out_.notes.push_back(read_error(file_,
+                                      "ring " + std::to_string(r) +
+                                          " is not closed (its last vertex does not repeat the first); "
+                                          "closed it with an edge from the last vertex back to the first",
+                                      polygon, r)
+                               .describe());
+    }
+    return std::nullopt;
+  }
+
+  // "( x y {, x y} )" into `ring`.
+  std::optional<Error> read_coordinates(int polygon, int r, RatRing& ring) {
     if (auto e = expect("(", "'(' opening ring " + std::to_string(r), polygon, r)) return e;
     for (int v = 0;; ++v) {
       mpq_class xy[2];
@@ -167,14 +198,6 @@ class WktReader {
       }
       if (auto e = expect(")", "')' closing ring " + std::to_string(r), polygon, r)) return e;
       break;
-    }
-    if (!drop_closing_vertex(ring)) {
-      out_.notes.push_back(read_error(file_,
-                                      "ring " + std::to_string(r) +
-                                          " is not closed (its last vertex does not repeat the first); "
-                                          "closed it with an edge from the last vertex back to the first",
-                                      polygon, r)
-                               .describe());
     }
     return std::nullopt;
   }

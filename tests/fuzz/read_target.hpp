@@ -15,13 +15,17 @@ inline constexpr std::size_t kMaxTextBytes = 2048;
 
 /// Parses `data` as `format`; a typed error is a fine answer. What parses and maps must write
 /// as .dat, read back and map to the same polygons (canonical form on both sides), and every
-/// writer must take it.
+/// writer must take it. A point or a segment reads as one or two points and no polygons (and
+/// does not map: only a sum takes it).
 inline int read_target(const std::uint8_t* data, std::size_t size, std::string_view format) {
   if (size > kMaxTextBytes) return 0;
   return guarded([&] {
     std::string_view text(reinterpret_cast<const char*>(data), size);
     Result<ParsedInput> parsed = parse_polygon_text(text, format, "fuzz");
     if (!parsed) return;
+    // An operand without interior: one point or a segment's two ends, and no polygons.
+    const std::size_t points = parsed.value().points.size();
+    MSUM_FUZZ_CHECK(points <= 2 && (points == 0 || parsed.value().polygons.empty()), "a point or segment read with polygons");
     Result<InputMapping> mapping = map_inputs({&parsed.value()}, {});
     if (!mapping) return;
     RatPolygonSet polygons = input_polygons(mapping.value(), 0);

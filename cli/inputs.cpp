@@ -192,4 +192,11 @@ Error name_operand(Error error, const Inputs& inputs) {
   return error;
 }
 
+RatPolygonSet operand_polygons(const Inputs& in, std::size_t i) {
+  if (!in.point_or_segment) return input_polygons(in.mapping, i);
+  const PointOrSegmentInputs& d = *in.point_or_segment;
+  if (i != d.operand_input) return d.polygons;
+  return {{d.operand.is_point() ? RatRing{d.operand.a} : RatRing{d.operand.a, d.operand.b}, {}}};
+}
+
 }  // namespace msum::cli

@@ -67,6 +67,9 @@ struct NamedText {
 Result<Inputs> load_texts(const std::vector<NamedText>& texts, const InputOptions& options,
                           const LoadOptions& load = {});
 
+/// Input i's polygons in input units; a point or a segment operand as a ring of one or two vertices.
+RatPolygonSet operand_polygons(const Inputs& inputs, std::size_t i);
+
 /// True when --path rational asks for the exact rational path.
 inline bool force_rational(const InputOptions& options) { return options.path == "rational"; }
 

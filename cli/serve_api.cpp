@@ -176,8 +176,8 @@ std::string details_json(const Inputs& in, const SumResult& r) {
   for (const auto& [a, b] : r.arrangement_edges)
     edges.push_back(json::array({exact_point(a), exact_point(b)}));
   json details = json::object();
-  details["p"] = exact_polygons(input_polygons(in.mapping, 0));
-  details["q"] = exact_polygons(input_polygons(in.mapping, 1));
+  details["p"] = exact_polygons(operand_polygons(in, 0));
+  details["q"] = exact_polygons(operand_polygons(in, 1));
   details["pieces_p"] = std::move(pieces_p);
   details["pieces_q"] = std::move(pieces_q);
   details["arrangement_edges"] = std::move(edges);
@@ -217,7 +217,9 @@ ApiResponse sum_request(const json& request) {
     return error_response(usage_error("decomposition excludes decomposition-p and decomposition-q"));
   auto options = to_sum_options(m);
   if (!options) return error_response(options.error());
-  auto inputs = load_texts(texts, input_options.value());
+  LoadOptions load;
+  load.allow_point_or_segment = true;  // as msum sum
+  auto inputs = load_texts(texts, input_options.value(), load);
   if (!inputs) return error_response(inputs.error());
   SumOptions sum_options = options.value();
   sum_options.keep_details = details;

@@ -34,15 +34,8 @@ struct SumArgs {
 // Results of sum_inputs are in input units already.
 SvgScene make_scene(const Inputs& in, const SumResult& r, const std::vector<RatPolygonWithHoles>& sum) {
   SvgScene scene;
-  if (const std::optional<PointOrSegmentInputs>& d = in.point_or_segment) {
-    // The point or segment drawn as a ring of one or two vertices.
-    const RatPolygonSet operand{{d->operand.is_point() ? RatRing{d->operand.a} : RatRing{d->operand.a, d->operand.b}, {}}};
-    scene.p = d->operand_input == 0 ? operand : d->polygons;
-    scene.q = d->operand_input == 0 ? d->polygons : operand;
-  } else {
-    scene.p = input_polygons(in.mapping, 0);
-    scene.q = input_polygons(in.mapping, 1);
-  }
+  scene.p = operand_polygons(in, 0);  // a point or a segment as a ring of one or two vertices
+  scene.q = operand_polygons(in, 1);
   scene.pieces_p = r.pieces_p;
   scene.pieces_q = r.pieces_q;
   scene.sum = sum;

@@ -131,6 +131,18 @@ sed -i -e '/^  "details": /d' -e 's/^  },$/  }/' "$TMP/answer"
   --format json >"$TMP/cli.json"
 same_json_but_times "$TMP/cli.json" "sum with details, details removed"
 
+# A rod (two-point LINESTRING) as Q, as msum sum takes it; details give it as a two-vertex ring.
+printf 'LINESTRING (0 0, 1 0)\n' >"$TMP/rod.wkt"
+request "$TMP/req.json" "$CGAL/comb_part1.dat" "$TMP/rod.wkt" -- '{}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 200 "sum comb + rod"
+"$MSUM" sum "$CGAL/comb_part1.dat" "$TMP/rod.wkt" --format json >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "sum comb + rod"
+request "$TMP/req.json" "$CGAL/comb_part1.dat" "$TMP/rod.wkt" -- '{"details": true}'
+post "${U}api/sum" "$TMP/req.json"
+expect_status 200 "sum comb + rod with details"
+grep -q '"q":\[{"holes":\[\],"outer":\[\["0","0"\],\["1","0"\]\]}\]' "$TMP/answer" || fail "details give the rod: $(grep -o '"q":[^]]*]' "$TMP/answer" | head -c 200)"
+
 request "$TMP/req.json" "$CGAL/knife_part1.dat" -- '{"method": "min-convex"}'
 post "${U}api/decompose" "$TMP/req.json"
 expect_status 200 "decompose knife"

@@ -93,6 +93,7 @@ TEST(PropertyPointSegmentSum, ASegmentSweepsAsTheBooleanEngineSays) {
   std::mt19937_64 rng(77);
   std::uniform_int_distribution<int> coord(-300, 300);
   int checked = 0;
+  std::size_t tight_features = 0;
   for (gen::Family family : gen::all_families()) {
     for (std::uint64_t seed : {1, 2}) {
       const Operand o = operand(family, 14, seed, 1000);
@@ -111,6 +112,19 @@ TEST(PropertyPointSegmentSum, ASegmentSweepsAsTheBooleanEngineSays) {
         Result<SumResult> r = minkowski_sum(p, PointOrSegment{a, b}, options);
         ASSERT_TRUE(r.ok()) << r.error().describe();
         EXPECT_EQ(r.value().polygons, swept_by_booleans(p, a, b));
+        // Every reported tight placement: inside the sum, the rod touching P there, and none of
+        // 64 points along the rod strictly inside P.
+        std::vector<RatPoint> tight = r.value().tight.points;
+        for (const auto& [u, v] : r.value().tight.segments) tight.push_back(RatPoint((u.x() + v.x()) / 2, (u.y() + v.y()) / 2));
+        for (const RatPoint& z : tight) {
+          EXPECT_EQ(locate_set(r.value().polygons, z), Location::Inside) << "tight " << z.to_string();
+          EXPECT_TRUE(meets(p, z - b, z - a)) << "tight " << z.to_string();
+          for (int k = 0; k <= 64; ++k) {
+            const RatPoint t((z - b).x() + (b - a).x() * mpq_class(k, 64), (z - b).y() + (b - a).y() * mpq_class(k, 64));
+            EXPECT_NE(locate_set(p, t), Location::Inside) << "tight " << z.to_string() << ": the rod meets int(P) at " << t.to_string();
+          }
+        }
+        tight_features += tight.size();
         // The point oracle, on random half-grid points of the result's box.
         for (int k = 0; k < 60; ++k) {
           const RatPoint z(mpq_class(coord(rng) * 5, 2), mpq_class(coord(rng) * 5, 2));
@@ -123,6 +137,7 @@ TEST(PropertyPointSegmentSum, ASegmentSweepsAsTheBooleanEngineSays) {
     }
   }
   EXPECT_GT(checked, 2 * static_cast<int>(gen::all_families().size()) * 3);
+  RecordProperty("tight_features", static_cast<int>(tight_features));
 }
 
 TEST(PropertyPointSegmentSum, ARodAsLongAsTheGapIsTightAlongIt) {

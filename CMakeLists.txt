@@ -67,15 +67,30 @@ add_library(msum::msum ALIAS msum)
 
 if(MSUM_BUILD_CLI)
   find_package(CLI11 CONFIG REQUIRED)
+  # Two executables share the command line (msum_cli_common): msum, and msum-serve, the same with
+  # the HTTP server linked in. `msum serve` runs msum-serve, so that msum itself does not load
+  # Debian's cpp-httplib and the TLS, zlib and brotli libraries it needs (4.7 MB of RSS per run).
   file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-  add_executable(msum_cli ${cli_srcs})
+  set(serve_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_api.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_main.cpp)
+  list(REMOVE_ITEM cli_srcs ${serve_srcs} ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+  add_library(msum_cli_common OBJECT ${cli_srcs})
+  target_include_directories(msum_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  target_link_libraries(msum_cli_common PUBLIC msum CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+  add_executable(msum_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
   set_target_properties(msum_cli PROPERTIES OUTPUT_NAME msum)
-  target_link_libraries(msum_cli PRIVATE msum CLI11::CLI11)
+  target_link_libraries(msum_cli PRIVATE msum_cli_common)
 
   # msum serve: Debian's cpp-httplib, nlohmann-json for requests, and the page (web/) with a few
   # bundled examples compiled into the binary as byte arrays (cli/embed_assets.cmake).
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_executable(msum_serve ${serve_srcs})
+  set_target_properties(msum_serve PROPERTIES OUTPUT_NAME msum-serve)
+  target_link_libraries(msum_serve PRIVATE msum_cli_common PkgConfig::HTTPLIB)
+  add_dependencies(msum_cli msum_serve)  # building msum builds the server it runs
+
   file(GLOB web_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*.html ${CMAKE_CURRENT_SOURCE_DIR}/web/*.js
        ${CMAKE_CURRENT_SOURCE_DIR}/web/*.css)
   set(web_examples examples/fig5.dat examples/fig5_q.dat examples/knife.dat examples/star.dat examples/shapes.geojson
@@ -101,9 +116,7 @@ if(MSUM_BUILD_CLI)
                              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/embed_assets.cmake
                      DEPENDS ${web_depends} ${CMAKE_CURRENT_SOURCE_DIR}/cli/embed_assets.cmake
                      COMMENT "Embedding the msum serve page and examples" VERBATIM)
-  target_sources(msum_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
-  target_include_directories(msum_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-  target_link_libraries(msum_cli PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+  target_sources(msum_serve PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 endif()
 
 if(MSUM_BUILD_TESTS)

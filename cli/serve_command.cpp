@@ -186,7 +186,7 @@ int run_serve(const ServeArgs& args) {
 
 Command add_serve_command(CLI::App& app) {
   auto args = std::make_shared<ServeArgs>();
-  CLI::App* cmd = app.add_subcommand("serve", "Serve the interactive page and the JSON API over HTTP");
+  CLI::App* cmd = app.add_subcommand("serve", kServeDescription);
   cmd->footer(
       "Routes: GET / (the page), GET /assets/NAME, GET /api/examples, /api/options, POST /api/sum, /api/decompose,\n"
       "/api/boolean (JSON in, the CLI's --format json out; see docs/cli.md). Ctrl-C or SIGTERM stops.\n"

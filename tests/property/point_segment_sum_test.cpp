@@ -13,6 +13,7 @@
 #include "msum/boolean.hpp"
 #include "msum/sum.hpp"
 #include "property/property_support.hpp"
+#include "support/test_polygons.hpp"
 
 namespace msum::prop {
 namespace {
@@ -63,20 +64,7 @@ bool meets(const RatPolygonSet& p, const RatPoint& u, const RatPoint& v) {
   return false;
 }
 
-Location locate_set(const RatPolygonSet& set, const RatPoint& z) {
-  Location best = Location::Outside;
-  for (const RatPolygonWithHoles& poly : set) {
-    Location l = locate(poly.outer, z);
-    for (const RatRing& h : poly.holes) {
-      const Location lh = locate(h, z);
-      if (lh == Location::Inside) l = Location::Outside;
-      if (lh == Location::Boundary && l != Location::Outside) l = Location::Boundary;
-    }
-    if (l == Location::Inside) return l;
-    if (l == Location::Boundary) best = l;
-  }
-  return best;
-}
+using testdata::locate_set;
 
 TEST(PropertyPointSegmentSum, APointTranslates) {
   for (gen::Family family : gen::all_families()) {

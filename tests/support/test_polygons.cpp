@@ -126,4 +126,19 @@ std::optional<std::vector<Ring>> near_coordinate_limit(const std::vector<Ring>& 
   return scaled;
 }
 
+Location locate_set(const RatPolygonSet& set, const RatPoint& p) {
+  Location best = Location::Outside;
+  for (const RatPolygonWithHoles& poly : set) {
+    Location l = locate(poly.outer, p);
+    for (const RatRing& h : poly.holes) {
+      const Location lh = locate(h, p);
+      if (lh == Location::Inside) l = Location::Outside;
+      if (lh == Location::Boundary && l == Location::Inside) l = Location::Boundary;
+    }
+    if (l == Location::Inside) return l;
+    if (l == Location::Boundary) best = l;
+  }
+  return best;
+}
+
 }  // namespace msum::testdata

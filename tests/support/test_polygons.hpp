@@ -24,6 +24,10 @@ std::vector<Ring> load_cgal_test(const std::string& name);
 /// Input vertices with a right turn (interior angle above 180 degrees), over every ring.
 std::size_t reflex_count(const PolygonWithHoles& polygon);
 
+/// Exact location of p in a set of polygons with holes, the union of its closed members: Inside
+/// when inside some member, else Boundary when on one, else Outside.
+Location locate_set(const RatPolygonSet& set, const RatPoint& p);
+
 /// The axis-parallel rectangle [x0, x1] x [y0, y1], counter-clockwise.
 Ring rect(Coord x0, Coord y0, Coord x1, Coord y1);
 

@@ -6,6 +6,7 @@
 
 #include "msum/boolean.hpp"
 #include "support/generators.hpp"
+#include "support/test_polygons.hpp"
 
 namespace msum {
 namespace {
@@ -20,21 +21,7 @@ RatPolygonSet set_of(const std::vector<Ring>& rings) {
   return out;
 }
 
-// Exact location of p in a set (union of closed members).
-Location locate_set(const RatPolygonSet& set, const RatPoint& p) {
-  Location best = Location::Outside;
-  for (const RatPolygonWithHoles& poly : set) {
-    Location l = locate(poly.outer, p);
-    for (const RatRing& h : poly.holes) {
-      const Location lh = locate(h, p);
-      if (lh == Location::Inside) l = Location::Outside;
-      if (lh == Location::Boundary && l == Location::Inside) l = Location::Boundary;
-    }
-    if (l == Location::Inside) return l;
-    if (l == Location::Boundary) best = l;
-  }
-  return best;
-}
+using testdata::locate_set;
 
 bool apply(BooleanOp op, bool a, bool b) {
   switch (op) {

@@ -19,9 +19,8 @@ struct RatPoint::Rational {
   mutable std::atomic<std::uint32_t> refs{1};
   std::int32_t sizes[2][2] = {};  ///< [axis][numerator, denominator]: signed, as mpz_roinit_n takes them
 
-  /// The limbs of integer k = 2 * axis + (0: numerator, 1: denominator).
+  /// The limbs of the numerator (part 0) or the denominator (part 1) of the axis' coordinate.
   const mp_limb_t* limbs(int axis, int part) const;
-  std::size_t limb_count() const;
 
   /// x = xn / xd and y = yn / yd, already in lowest terms (xd, yd > 0).
   static const Rational* make(detail::Int128 xn, detail::Int128 xd, detail::Int128 yn, detail::Int128 yd);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// RatPoint: small integers inline or shared read-only GMP rationals, behind one immutable value.
+// RatPoint: small integers inline, or shared read-only rationals in one reference-counted block of limbs.
 #include <cmath>
 #include <cstring>
 #include <new>
@@ -134,10 +134,6 @@ RatPoint::Rational* RatPoint::Rational::allocate(const std::int32_t (&sizes)[2][
   auto* r = new (memory) Rational;
   std::memcpy(r->sizes, sizes, sizeof sizes);
   return r;
-}
-
-std::size_t RatPoint::Rational::limb_count() const {
-  return magnitude(sizes[0][0]) + magnitude(sizes[0][1]) + magnitude(sizes[1][0]) + magnitude(sizes[1][1]);
 }
 
 const mp_limb_t* RatPoint::Rational::limbs(int axis, int part) const {

@@ -106,6 +106,17 @@ class View {
 
   drawPolygons(group, polygons, layer) {
     for (const polygon of polygons) {
+      if (polygon.outer.length < 3) {
+        // A point or a segment operand (msum sum takes them): a dot or a thick line.
+        let d = this.ringPath(polygon.outer, layer).replace(/Z $/, polygon.outer.length === 1 ? 'l0 0 ' : '');
+        const line = this.path(d, layer);
+        line.setAttribute('stroke-width', '5');
+        line.setAttribute('stroke-linecap', 'round');
+        line.setAttribute('fill', 'none');
+        line.setAttribute('data-operand', polygon.outer.length === 1 ? 'point' : 'segment');
+        group.appendChild(line);
+        continue;
+      }
       let d = this.ringPath(polygon.outer, layer);
       for (const hole of polygon.holes) d += this.ringPath(hole, layer);
       group.appendChild(this.path(d, layer));

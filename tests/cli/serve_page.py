@@ -2,7 +2,8 @@
 # The page of msum serve in headless Chromium (run by serve_page.sh): two examples summed, the area
 # and vertex count shown equal the CLI's, the arrangement layer toggled, two methods side by side
 # (each view's counts equal the CLI's), a collection's feature chosen, an invalid file's error
-# shown, a polygon drawn, edited into a self-intersecting one (its error shown), undone and edited.
+# shown, a rod (a two-point LINESTRING) summed and drawn as a line, a polygon drawn, edited into a
+# self-intersecting one (its error shown), undone and edited.
 import json
 import subprocess
 import sys
@@ -147,6 +148,20 @@ try:
     Select(driver.find_element(By.ID, "feature-p")).select_by_value("2")
     wait.until(lambda d: idle(d) and text_of("stat-area") == ell)
     check(text_of("stat-area") == ell, f"feature 2 of shapes.geojson + fig5_q: area {text_of('stat-area')}, the CLI's {ell}")
+
+    # A rod as Q: the sum is the CLI's, and Q is drawn as one thick line (not a polygon).
+    rod = tmp + "/rod.wkt"
+    with open(rod, "w") as f:
+        f.write("LINESTRING (0 0, 3 1)\n")
+    ell_rod = cli_sum(shapes, rod, "--feature", "name=ell")["area"]
+    driver.find_element(By.ID, "file-q").send_keys(rod)
+    wait.until(lambda d: idle(d) and text_of("stat-area") == ell_rod)
+    check(text_of("stat-area") == ell_rod, f"ell + rod: area {text_of('stat-area')}, the CLI's {ell_rod}")
+    segments = driver.find_elements(By.CSS_SELECTOR, "#world g[data-layer='q'] path[data-operand='segment']")
+    check(len(segments) == 1, f"the rod is drawn as one segment: {len(segments)}")
+    Select(driver.find_element(By.ID, "example-q")).select_by_value("fig5_q.dat")
+    wait.until(lambda d: d.find_element(By.ID, "name-q").text == "fig5_q.dat")
+    wait.until(lambda d: idle(d))
 
     driver.find_element(By.ID, "file-p").send_keys(bad_file)
     wait.until(lambda d: d.find_element(By.ID, "error-p").text != "")

@@ -107,7 +107,10 @@ void print_summary(std::ostream& out, const SumSummary& s) {
   }
   const InputMapping& m = s.inputs->mapping;
   if (degenerate) {
-    out << "  grid         none: a point or a segment operand is summed exactly in input units\n";
+    out << "  grid         "
+        << (st.path == SumPath::Grid ? "one of the sum's own for a point or segment operand (exact; mapped back)"
+                                     : "none: a point or segment operand on the exact rational path")
+        << '\n';
   } else if (m.path == SumPath::Grid) {
     out << "  grid         scale 10^" << m.grid.scale_exponent << (m.grid.snapped ? ", snapped" : ", exact")
         << (m.translated() ? ", translated" : "") << '\n';

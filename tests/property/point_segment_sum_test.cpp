@@ -100,6 +100,17 @@ TEST(PropertyPointSegmentSum, ASegmentSweepsAsTheBooleanEngineSays) {
         Result<SumResult> r = minkowski_sum(p, PointOrSegment{a, b}, options);
         ASSERT_TRUE(r.ok()) << r.error().describe();
         EXPECT_EQ(r.value().polygons, swept_by_booleans(p, a, b));
+        // The exact rational path (slab pieces in input units) gives the same bytes and tight set
+        // as the grid path (Hertel-Mehlhorn pieces).
+        SumOptions rational = options;
+        rational.force_rational = true;
+        Result<SumResult> slow = minkowski_sum(p, PointOrSegment{a, b}, rational);
+        ASSERT_TRUE(slow.ok());
+        EXPECT_EQ(r.value().stats.path, SumPath::Grid);
+        EXPECT_EQ(slow.value().stats.path, SumPath::Rational);
+        EXPECT_EQ(slow.value().polygons, r.value().polygons);
+        EXPECT_EQ(slow.value().tight.points, r.value().tight.points);
+        EXPECT_EQ(slow.value().tight.segments, r.value().tight.segments);
         // Every reported tight placement: inside the sum, the rod touching P there, and none of
         // 64 points along the rod strictly inside P.
         std::vector<RatPoint> tight = r.value().tight.points;
@@ -131,40 +142,49 @@ TEST(PropertyPointSegmentSum, ASegmentSweepsAsTheBooleanEngineSays) {
 TEST(PropertyPointSegmentSum, ARodAsLongAsTheGapIsTightAlongIt) {
   // Two squares 1 apart; a horizontal rod of length 1 fits the gap exactly at any height in
   // (0, 2): the placements z = (3, y) (the rod from (2, y) to (3, y)) touch both squares only.
-  const RatPolygonSet p{{{Point{0, 0}, Point{2, 0}, Point{2, 2}, Point{0, 2}}, {}},
-                        {{Point{3, 0}, Point{5, 0}, Point{5, 2}, Point{3, 2}}, {}}};
-  SumOptions options;
-  options.tight_set = true;
-  Result<SumResult> fit = minkowski_sum(p, PointOrSegment{RatPoint(Point{0, 0}), RatPoint(Point{1, 0})}, options);
-  ASSERT_TRUE(fit.ok());
-  ASSERT_EQ(fit.value().polygons.size(), 1u);  // [0, 6] x [0, 2]
-  EXPECT_EQ(area(fit.value().polygons), 12);
-  ASSERT_EQ(fit.value().tight.segments.size(), 1u);
-  EXPECT_EQ(fit.value().tight.segments[0].first, RatPoint(Point{3, 0}));
-  EXPECT_EQ(fit.value().tight.segments[0].second, RatPoint(Point{3, 2}));
-  EXPECT_TRUE(fit.value().tight.points.empty());
-  // A shorter rod leaves a gap in the sum, and nothing tight.
-  Result<SumResult> short_rod =
-      minkowski_sum(p, PointOrSegment{RatPoint(Point{0, 0}), RatPoint(mpq_class(1, 2), mpq_class(0))}, options);
-  ASSERT_TRUE(short_rod.ok());
-  EXPECT_EQ(short_rod.value().polygons.size(), 2u);
-  EXPECT_TRUE(short_rod.value().tight.points.empty() && short_rod.value().tight.segments.empty());
+  // On the grid (Hertel-Mehlhorn pieces) and on the exact rational path (slab pieces).
+  for (bool force_rational : {false, true}) {
+    const RatPolygonSet p{{{Point{0, 0}, Point{2, 0}, Point{2, 2}, Point{0, 2}}, {}},
+                          {{Point{3, 0}, Point{5, 0}, Point{5, 2}, Point{3, 2}}, {}}};
+    SumOptions options;
+    options.tight_set = true;
+    options.force_rational = force_rational;
+    Result<SumResult> fit = minkowski_sum(p, PointOrSegment{RatPoint(Point{0, 0}), RatPoint(Point{1, 0})}, options);
+    ASSERT_TRUE(fit.ok());
+    ASSERT_EQ(fit.value().polygons.size(), 1u);  // [0, 6] x [0, 2]
+    EXPECT_EQ(area(fit.value().polygons), 12);
+    ASSERT_EQ(fit.value().tight.segments.size(), 1u);
+    EXPECT_EQ(fit.value().tight.segments[0].first, RatPoint(Point{3, 0}));
+    EXPECT_EQ(fit.value().tight.segments[0].second, RatPoint(Point{3, 2}));
+    EXPECT_TRUE(fit.value().tight.points.empty());
+    // A shorter rod leaves a gap in the sum, and nothing tight.
+    Result<SumResult> short_rod =
+        minkowski_sum(p, PointOrSegment{RatPoint(Point{0, 0}), RatPoint(mpq_class(1, 2), mpq_class(0))}, options);
+    ASSERT_TRUE(short_rod.ok());
+    EXPECT_EQ(short_rod.value().polygons.size(), 2u);
+    EXPECT_TRUE(short_rod.value().tight.points.empty() && short_rod.value().tight.segments.empty());
+  }
 }
 
 TEST(PropertyPointSegmentSum, ARodAlongAChordOfThePiecesIsNotTight) {
-  // A "U" cut by horizontal slab chords; horizontal rods lie along those chords inside P, in no
-  // piece's interior, yet they meet int(P): nothing is tight (regression: chord-false-tight).
+  // A "U" cut by horizontal slab chords (or Hertel-Mehlhorn diagonals); rods along them lie
+  // inside P in no piece's interior, yet they meet int(P): nothing is tight (regression:
+  // chord-false-tight).
   const RatPolygonSet u{{{Point{0, 0}, Point{6, 0}, Point{6, 6}, Point{4, 6}, Point{4, 2}, Point{2, 2}, Point{2, 6},
                           Point{0, 6}},
                          {}}};
-  SumOptions options;
-  options.tight_set = true;
-  for (const RatPoint& b : {RatPoint(Point{1, 0}), RatPoint(Point{3, 0}), RatPoint(Point{6, 0}), RatPoint(Point{1, 1})}) {
-    Result<SumResult> r = minkowski_sum(u, PointOrSegment{RatPoint(Point{0, 0}), b}, options);
-    ASSERT_TRUE(r.ok());
-    EXPECT_TRUE(r.value().tight.points.empty()) << b.to_string();
-    EXPECT_TRUE(r.value().tight.segments.empty()) << b.to_string();
-    EXPECT_EQ(r.value().polygons, swept_by_booleans(u, RatPoint(Point{0, 0}), b));
+  for (bool force_rational : {true, false}) {  // slab chords (horizontal), then Hertel-Mehlhorn diagonals
+    SumOptions options;
+    options.tight_set = true;
+    options.force_rational = force_rational;
+    for (const RatPoint& b : {RatPoint(Point{1, 0}), RatPoint(Point{3, 0}), RatPoint(Point{6, 0}), RatPoint(Point{1, 1}),
+                              RatPoint(Point{-1, -1}), RatPoint(Point{2, 4})}) {
+      Result<SumResult> r = minkowski_sum(u, PointOrSegment{RatPoint(Point{0, 0}), b}, options);
+      ASSERT_TRUE(r.ok());
+      EXPECT_TRUE(r.value().tight.points.empty()) << b.to_string();
+      EXPECT_TRUE(r.value().tight.segments.empty()) << b.to_string();
+      EXPECT_EQ(r.value().polygons, swept_by_booleans(u, RatPoint(Point{0, 0}), b));
+    }
   }
 }
 

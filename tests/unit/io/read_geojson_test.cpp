@@ -92,9 +92,21 @@ TEST(ReadGeoJson, UnclosedRingAndOtherTypes) {
   Result<ParsedInput> open = geojson(R"({"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1]]]})");
   ASSERT_FALSE(open.ok());
   EXPECT_TRUE(has(open.error().message, "not closed")) << open.error().message;
-  Result<ParsedInput> line = geojson(R"({"type": "LineString", "coordinates": [[0, 0], [1, 0]]})");
+  // A LineString of two positions and a Point are operands without interior; other lengths
+  // and other types are not read.
+  Result<ParsedInput> rod = geojson(R"({"type": "LineString", "coordinates": [[0, 0], [1, 0.5]]})");
+  ASSERT_TRUE(rod.ok()) << rod.error().describe();
+  ASSERT_EQ(rod.value().points.size(), 2u);
+  EXPECT_EQ(rod.value().points[1], RatPoint(mpq_class(1), mpq_class(1, 2)));
+  Result<ParsedInput> point = geojson(R"({"type": "Feature", "geometry": {"type": "Point", "coordinates": [2, 3]}})");
+  ASSERT_TRUE(point.ok()) << point.error().describe();
+  ASSERT_EQ(point.value().points.size(), 1u);
+  Result<ParsedInput> line = geojson(R"({"type": "LineString", "coordinates": [[0, 0], [1, 0], [1, 1]]})");
   ASSERT_FALSE(line.ok());
-  EXPECT_TRUE(has(line.error().message, "'LineString'")) << line.error().message;
+  EXPECT_TRUE(has(line.error().message, "exactly two positions")) << line.error().message;
+  Result<ParsedInput> multi = geojson(R"({"type": "MultiPoint", "coordinates": [[0, 0]]})");
+  ASSERT_FALSE(multi.ok());
+  EXPECT_TRUE(has(multi.error().message, "'MultiPoint'")) << multi.error().message;
   Result<ParsedInput> none = geojson(R"({"type": "Feature", "geometry": null, "properties": {}})");
   ASSERT_FALSE(none.ok());
   EXPECT_TRUE(has(none.error().message, "no geometry")) << none.error().message;

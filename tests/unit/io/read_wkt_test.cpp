@@ -90,8 +90,27 @@ TEST(ReadWkt, ThreeDimensionsAreRejected) {
   EXPECT_TRUE(has(in.error().message, "only 2D")) << in.error().message;
 }
 
+TEST(ReadWkt, PointsAndTwoPointLineStringsAreOperandsWithoutInterior) {
+  Result<ParsedInput> rod = wkt("LINESTRING (0 0, 1.5 -2)");
+  ASSERT_TRUE(rod.ok()) << rod.error().describe();
+  EXPECT_TRUE(rod.value().polygons.empty());
+  ASSERT_EQ(rod.value().points.size(), 2u);
+  EXPECT_EQ(rod.value().points[1], RatPoint(mpq_class(3, 2), mpq_class(-2)));
+  Result<ParsedInput> point = wkt("point (7/3 1)");
+  ASSERT_TRUE(point.ok()) << point.error().describe();
+  ASSERT_EQ(point.value().points.size(), 1u);
+  EXPECT_EQ(point.value().points[0], RatPoint(mpq_class(7, 3), mpq_class(1)));
+  Result<ParsedInput> three = wkt("LINESTRING (0 0, 1 1, 2 0)");
+  ASSERT_FALSE(three.ok());
+  EXPECT_EQ(three.error().code, ErrorCode::Unsupported);
+  EXPECT_TRUE(has(three.error().message, "exactly two points, found 3")) << three.error().message;
+  EXPECT_FALSE(wkt("POINT (0 0, 1 1)").ok());
+  EXPECT_EQ(wkt("POINT EMPTY").error().code, ErrorCode::EmptyRing);
+}
+
 TEST(ReadWkt, OtherGeometriesAndGarbage) {
-  EXPECT_FALSE(wkt("LINESTRING (0 0, 1 1)").ok());
+  EXPECT_FALSE(wkt("MULTILINESTRING ((0 0, 1 1))").ok());
+  EXPECT_FALSE(wkt("GEOMETRYCOLLECTION (POINT (0 0))").ok());
   Result<ParsedInput> bad = wkt("POLYGON ((0 0, 1 x, 0 1, 0 0))");
   ASSERT_FALSE(bad.ok());
   EXPECT_TRUE(has(bad.error().message, "expected the y coordinate of vertex 1, found 'x'")) << bad.error().message;

@@ -38,7 +38,6 @@ void add_input_options(CLI::App& command, InputOptions& o) {
 
 namespace {
 
-// Two inputs, one of them a point or a segment: the other's polygons validated in input units.
 Error input_error(const std::string& file, std::string message, ErrorCode code) {
   Error e;
   e.code = code;
@@ -47,6 +46,7 @@ Error input_error(const std::string& file, std::string message, ErrorCode code) 
   return e;
 }
 
+// Two inputs, one of them a point or a segment: the other's polygons validated in input units.
 Result<Inputs> point_or_segment_inputs(Inputs in) {
   const std::size_t k = in.parsed[0].points.empty() ? 1 : 0;
   const ParsedInput& operand = in.parsed[k];

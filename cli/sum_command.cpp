@@ -111,9 +111,10 @@ Command add_sum_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("sum", "Minkowski sum A + B of two polygon files");
   cmd->footer(
       "Input files: .dat (CGAL text format), .wkt, .geojson/.json; FILE:1 / FILE:2 select a polygon of a\n"
-      "two-polygon .dat file. One input may be a point or a segment (WKT POINT or a two-point LINESTRING,\n"
-      "GeoJSON Point or LineString): a point robot or a rod, summed exactly in input units. Both inputs are put on one common grid (scaled, and translated where that\n"
+      "two-polygon .dat file. Both inputs are put on one common grid (scaled, and translated where that\n"
       "keeps them in range), else summed on the exact rational path; output is in the units of the files.\n"
+      "One input may be a point or a segment (WKT POINT or a two-point LINESTRING, GeoJSON Point or\n"
+      "LineString): a point robot or a rod, summed exactly with the other input's polygons.\n"
       "Example: msum sum robot.dat room.dat --format svg -o sum.svg");
   cmd->add_option("A", args->a, "First polygon file (P)")->required()->type_name("FILE");
   cmd->add_option("B", args->b, "Second polygon file (Q)")->required()->type_name("FILE");

@@ -9,6 +9,7 @@
 
 #include "msum/error.hpp"
 #include "msum/sum.hpp"
+#include "sum/pipeline.hpp"
 
 namespace msum {
 
@@ -28,8 +29,12 @@ std::size_t lowest_vertex(const RatRing& r) {
 ConvexPiece convex_sum(const ConvexPiece& a_in, const ConvexPiece& b_in) {
   // A two-vertex b is a segment: its two edges run there and back (angles in [0, pi) and
   // [pi, 2 pi) from its lowest end), which the merge below takes as any other edge sequence.
-  const RatRing a = without_straight_vertices(a_in);
-  const RatRing b = b_in.size() == 2 ? b_in : without_straight_vertices(b_in);
+  return detail::convex_sum_of_clean(without_straight_vertices(a_in), b_in.size() == 2 ? b_in : without_straight_vertices(b_in));
+}
+
+namespace detail {
+
+ConvexPiece convex_sum_of_clean(const ConvexPiece& a, const ConvexPiece& b) {
   MSUM_CHECK(a.size() >= 3 && (b.size() >= 3 || (b.size() == 2 && !(b[0] == b[1]))));
   const std::size_t sa = lowest_vertex(a), sb = lowest_vertex(b);
   const std::size_t na = a.size(), nb = b.size();
@@ -55,5 +60,14 @@ ConvexPiece convex_sum(const ConvexPiece& a_in, const ConvexPiece& b_in) {
   std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(best), out.end());
   return out;
 }
+
+std::vector<ConvexPiece> cleaned(const std::vector<ConvexPiece>& pieces) {
+  std::vector<ConvexPiece> out;
+  out.reserve(pieces.size());
+  for (const ConvexPiece& p : pieces) out.push_back(p.size() == 2 ? p : without_straight_vertices(p));
+  return out;
+}
+
+}  // namespace detail
 
 }  // namespace msum

@@ -12,10 +12,11 @@ std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, con
   std::vector<ConvexPiece> sums;
   sums.reserve(pp.size() * pq.size());
   Stage stage("summing convex pairs", "pair");
-  for (const ConvexPiece& a : pp) {
-    for (const ConvexPiece& b : pq) {
+  const std::vector<ConvexPiece> clean_p = cleaned(pp), clean_q = cleaned(pq);  // once, not per pair
+  for (const ConvexPiece& a : clean_p) {
+    for (const ConvexPiece& b : clean_q) {
       stage.at(sums.size() + 1, pp.size() * pq.size());
-      sums.push_back(convex_sum(a, b));
+      sums.push_back(convex_sum_of_clean(a, b));
     }
   }
   if (stats) {
@@ -31,10 +32,11 @@ std::vector<ConvexPiece> self_convex_sums(const std::vector<ConvexPiece>& pieces
   std::vector<ConvexPiece> sums;
   sums.reserve(n * (n + 1) / 2);
   Stage stage("summing convex pairs (P with itself)", "pair");
+  const std::vector<ConvexPiece> clean = cleaned(pieces);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i; j < n; ++j) {
       stage.at(sums.size() + 1, n * (n + 1) / 2);
-      sums.push_back(convex_sum(pieces[i], pieces[j]));
+      sums.push_back(convex_sum_of_clean(clean[i], clean[j]));
     }
   }
   if (stats) {

@@ -58,6 +58,13 @@ struct AutoChoice {
 };
 AutoChoice choose_method(const PolygonSet& p, const PolygonSet& q);
 
+/// convex_sum of pieces already without repeated or straight vertices (as cleaned() leaves them;
+/// a two-vertex b is a segment): the same result without cleaning either again. For pieces that
+/// take part in many sums, cleaned once.
+ConvexPiece convex_sum_of_clean(const ConvexPiece& a, const ConvexPiece& b);
+/// Each piece without repeated or straight vertices (two-vertex segments as they are).
+std::vector<ConvexPiece> cleaned(const std::vector<ConvexPiece>& pieces);
+
 /// Every P_i + Q_j, with j varying fastest (neighbours in the list overlap; the unions rely on
 /// it). Fills convex_sums and ms_convex_sums.
 std::vector<ConvexPiece> all_convex_sums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq,

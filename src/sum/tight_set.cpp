@@ -132,7 +132,8 @@ class PieceGrid {
 // the |P| |Q| sums that PieceGrid would need.
 class PairSums {
  public:
-  PairSums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq) : pp_(pp), pq_(pq), grid_q_(pq) {
+  PairSums(const std::vector<ConvexPiece>& pp, const std::vector<ConvexPiece>& pq)
+      : pp_(detail::cleaned(pp)), pq_(detail::cleaned(pq)), grid_q_(pq) {
     for (const ConvexPiece& p : pp) bp_.push_back(detail::box_of(p));
     order_p_.resize(pp.size());
     for (std::size_t i = 0; i < pp.size(); ++i) order_p_[i] = i;
@@ -169,14 +170,13 @@ class PairSums {
   const ConvexPiece& sum(std::size_t i, std::size_t j) {
     auto it = made_.find(key(i, j));
     if (it == made_.end()) {
-      it = made_.emplace(key(i, j), convex_sum(pp_[i], pq_[j])).first;
+      it = made_.emplace(key(i, j), detail::convex_sum_of_clean(pp_[i], pq_[j])).first;
       last_ = made_.end();  // a rehash invalidates iterators
     }
     return it->second;
   }
 
-  const std::vector<ConvexPiece>& pp_;
-  const std::vector<ConvexPiece>& pq_;
+  const std::vector<ConvexPiece> pp_, pq_;  // cleaned once: each takes part in many sums
   std::vector<detail::Box> bp_;
   BoxGrid grid_q_;
   std::vector<std::size_t> order_p_;

@@ -144,8 +144,13 @@ class PairSums {
   /// True when z lies strictly inside some P_i + Q_j.
   bool inside_some_sum(const RatPoint& z) {
     // Candidates come in vertex (lexicographic) order, so neighbours often share a sum: the last
-    // one that held a point is tried first.
-    if (last_ != made_.end() && strictly_inside(last_->second, z)) return true;
+    // few that held a point are tried first, most recent first.
+    for (std::size_t k = 0; k < recent_count_; ++k) {
+      if (strictly_inside(*recent_[k], z)) {
+        std::rotate(recent_, recent_ + k, recent_ + k + 1);  // to the front
+        return true;
+      }
+    }
     const double x = z.fx(), y = z.fy();
     for (std::size_t i : order_p_) {
       const detail::Box& b = bp_[i];
@@ -155,8 +160,9 @@ class PairSums {
       const double my = (std::fabs(y) + std::fabs(b.ylo) + std::fabs(b.yhi)) * 0x1p-40 + 0x1p-1000;
       const detail::Box near{x - b.xhi - mx, x - b.xlo + mx, y - b.yhi - my, y - b.ylo + my};
       const bool hit = grid_q_.any_meeting(near, [&](std::size_t j) {
-        if (!strictly_inside(sum(i, j), z)) return false;
-        last_ = made_.find(key(i, j));
+        const ConvexPiece& s = sum(i, j);
+        if (!strictly_inside(s, z)) return false;
+        remember(&s);
         return true;
       });
       if (hit) return true;
@@ -169,11 +175,15 @@ class PairSums {
 
   const ConvexPiece& sum(std::size_t i, std::size_t j) {
     auto it = made_.find(key(i, j));
-    if (it == made_.end()) {
-      it = made_.emplace(key(i, j), detail::convex_sum_of_clean(pp_[i], pq_[j])).first;
-      last_ = made_.end();  // a rehash invalidates iterators
-    }
-    return it->second;
+    if (it == made_.end()) it = made_.emplace(key(i, j), detail::convex_sum_of_clean(pp_[i], pq_[j])).first;
+    return it->second;  // a node's value stays where it is when the map rehashes
+  }
+
+  // The sum that held the last point goes to the front of the recent ones.
+  void remember(const ConvexPiece* s) {
+    if (recent_count_ < kRecent) ++recent_count_;
+    std::copy_backward(recent_, recent_ + recent_count_ - 1, recent_ + recent_count_);
+    recent_[0] = s;
   }
 
   const std::vector<ConvexPiece> pp_, pq_;  // cleaned once: each takes part in many sums
@@ -181,7 +191,9 @@ class PairSums {
   BoxGrid grid_q_;
   std::vector<std::size_t> order_p_;
   std::unordered_map<std::uint64_t, ConvexPiece> made_;
-  std::unordered_map<std::uint64_t, ConvexPiece>::const_iterator last_ = made_.end();
+  static constexpr std::size_t kRecent = 4;
+  const ConvexPiece* recent_[kRecent] = {};
+  std::size_t recent_count_ = 0;
 };
 
 // What the map offers as tight: edges with the sum on both sides (for the reduced convolution,

@@ -4,6 +4,7 @@
 //
 // Grammar (keywords case-insensitive, an optional EWKT "SRID=n;" prefix is skipped):
 //   geometry := POLYGON body | MULTIPOLYGON ( EMPTY | '(' body {',' body} ')' )
+//             | POINT '(' x y ')' | LINESTRING '(' x y ',' x y ')'
 //   body     := EMPTY | '(' ring {',' ring} ')'
 //   ring     := EMPTY | '(' x y {',' x y} ')'      -- closed: the last vertex repeats the first
 // A ring that is not closed is closed here, with a note, rather than rejected: other readers are

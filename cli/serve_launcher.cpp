@@ -5,7 +5,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,14 +41,10 @@ int launch(const std::vector<std::string>& arguments) {
 }  // namespace
 
 Command add_serve_launcher(CLI::App& app) {
-  auto arguments = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("serve", kServeDescription);
   cmd->prefix_command();  // everything after `serve` is the server's
   cmd->set_help_flag();   // msum-serve prints the options
-  return {cmd, [cmd, arguments] {
-            *arguments = cmd->remaining();
-            return launch(*arguments);
-          }};
+  return {cmd, [cmd] { return launch(cmd->remaining()); }};
 }
 
 }  // namespace msum::cli

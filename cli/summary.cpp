@@ -26,24 +26,6 @@ std::string describe_input(const InputMapping& m, std::size_t i) {
          ", " + count(input_hole_count(m, i), "hole", "holes");
 }
 
-// Input i of a sum with a point or segment operand.
-std::string describe_input(const PointOrSegmentInputs& in, std::size_t i) {
-  if (i == in.operand_input) {
-    const PointOrSegment& q = in.operand;
-    return q.is_point() ? "the point " + to_exact_string(q.a.x()) + " " + to_exact_string(q.a.y())
-                        : "the segment " + to_exact_string(q.a.x()) + " " + to_exact_string(q.a.y()) + " to " +
-                              to_exact_string(q.b.x()) + " " + to_exact_string(q.b.y());
-  }
-  std::size_t vertices = 0, holes = 0;
-  for (const RatPolygonWithHoles& p : in.polygons) {
-    vertices += p.outer.size();
-    holes += p.holes.size();
-    for (const RatRing& h : p.holes) vertices += h.size();
-  }
-  return count(in.polygons.size(), "polygon", "polygons") + ", " + count(vertices, "vertex", "vertices") + ", " +
-         count(holes, "hole", "holes");
-}
-
 // The method asked for and, for auto, the one that ran ("auto: reduced-convolution").
 std::string describe_method(const SumOptions& o, const SumStats& st) {
   std::string text(to_string(o.method));
@@ -67,6 +49,18 @@ std::size_t output_vertices(const std::vector<RatPolygonWithHoles>& polygons) {
     for (const RatRing& h : p.holes) n += h.size();
   }
   return n;
+}
+
+// Input i of a sum with a point or segment operand.
+std::string describe_input(const PointOrSegmentInputs& in, std::size_t i) {
+  if (i == in.operand_input) {
+    const PointOrSegment& q = in.operand;
+    return q.is_point() ? "the point " + to_exact_string(q.a.x()) + " " + to_exact_string(q.a.y())
+                        : "the segment " + to_exact_string(q.a.x()) + " " + to_exact_string(q.a.y()) + " to " +
+                              to_exact_string(q.b.x()) + " " + to_exact_string(q.b.y());
+  }
+  return count(in.polygons.size(), "polygon", "polygons") + ", " +
+         count(output_vertices(in.polygons), "vertex", "vertices") + ", " + count(output_holes(in.polygons), "hole", "holes");
 }
 
 /// 2700 -> "2,700".

@@ -159,11 +159,14 @@ struct PointOrSegment {
 };
 
 /// P + q for a polygon set P and a point or a segment q, exactly. A point translates P. For a
-/// segment, P's members are first united (Boolean union: members may overlap or share edges),
-/// the union is cut into convex pieces by horizontal slab chords (src/decompose/rational_slab.hpp),
-/// each piece is summed with [a, b] (convex_sum: a piece and a two-vertex "polygon", O(piece size)),
-/// and the sums are united by options.union_method; the decomposition and method options are
-/// otherwise ignored (stats.method_run is Decomposition, the decompositions Slab). The tight set
+/// segment, P's members are first united (Boolean union: members may overlap or share edges).
+/// Where the union and b - a fit an integer grid of their own (the least common denominator,
+/// centred), the union is cut there into Hertel-Mehlhorn pieces and the result mapped back
+/// exactly (stats.path Grid); otherwise, or with options.force_rational, into horizontal slab
+/// pieces in input units (src/decompose/rational_slab.hpp; stats.path Rational). Each piece is
+/// summed with the segment (convex_sum: a piece and a two-vertex "polygon", O(piece size)), and
+/// the sums are united by options.union_method; the decomposition and method options are
+/// otherwise ignored (stats.method_run is Decomposition, decomposition_p_run the pieces used). The tight set
 /// (options.tight_set) is T = int(P + q) \ (int(P) + q): placements z where the segment z - q lies
 /// in P's closure without meeting its interior yet every placement nearby meets it (a rod in a
 /// crack exactly its own width: zero); it is decided per candidate by an exact test of z - q

@@ -38,6 +38,11 @@ bool nearer(const std::vector<RatPoint>& v, const RayEdge& a, const RayEdge& b, 
 
 }  // namespace
 
+bool yx_less(const RatPoint& a, const RatPoint& b) {
+  const Sign s = compare_y(a, b);
+  return s != Sign::Zero ? s == Sign::Negative : compare_x(a, b) == Sign::Negative;
+}
+
 std::vector<std::uint32_t> shoot_west(const PlanarMap& map, const std::vector<RatPoint>& origins,
                                       std::vector<std::uint32_t>* on_edge) {
   const std::vector<RatPoint>& v = map.vertices();
@@ -137,10 +142,8 @@ std::vector<MapLocation> PlanarMap::locate(const std::vector<RatPoint>& points) 
     const std::uint32_t a = halfedges_[2 * e].origin, b = halfedges_[2 * e + 1].origin;  // a < b
     if (compare_y(vertices_[a], vertices_[b]) == Sign::Zero) flats.push_back({a, b, e});
   }
-  std::sort(flats.begin(), flats.end(), [&](const Flat& x, const Flat& y) {
-    const Sign s = compare_y(vertices_[x.west], vertices_[y.west]);
-    return s != Sign::Zero ? s == Sign::Negative : compare_x(vertices_[x.west], vertices_[y.west]) == Sign::Negative;
-  });
+  std::sort(flats.begin(), flats.end(),
+            [&](const Flat& x, const Flat& y) { return detail::yx_less(vertices_[x.west], vertices_[y.west]); });
   std::vector<std::uint32_t> on_edge;
   const std::vector<std::uint32_t> hits = detail::shoot_west(*this, rest, &on_edge);
   for (std::size_t k = 0; k < rest.size(); ++k) {
@@ -151,10 +154,8 @@ std::vector<MapLocation> PlanarMap::locate(const std::vector<RatPoint>& points) 
       continue;
     }
     // The last horizontal edge at or before (p.y, p.x).
-    const auto after = std::upper_bound(flats.begin(), flats.end(), p, [&](const RatPoint& q, const Flat& f) {
-      const Sign s = compare_y(q, vertices_[f.west]);
-      return s != Sign::Zero ? s == Sign::Negative : compare_x(q, vertices_[f.west]) == Sign::Negative;
-    });
+    const auto after = std::upper_bound(flats.begin(), flats.end(), p,
+                                        [&](const RatPoint& q, const Flat& f) { return detail::yx_less(q, vertices_[f.west]); });
     if (after != flats.begin()) {
       const Flat& f = *(after - 1);
       if (compare_y(vertices_[f.west], p) == Sign::Zero && compare_x(p, vertices_[f.east]) == Sign::Negative) {

@@ -9,6 +9,9 @@
 
 namespace msum::detail {
 
+/// Order by y, then x (exact): the order of the upward sweep.
+bool yx_less(const RatPoint& a, const RatPoint& b);
+
 /// For each origin p, the first edge hit by the ray from p going west at height p.y + epsilon
 /// (symbolically perturbed upward: an edge counts when its lower end is at or below p.y and its
 /// upper end above), as its downward halfedge, whose left face is the face just west of p; or

@@ -16,8 +16,6 @@ namespace msum::decompose_detail {
 
 namespace {
 
-
-
 std::size_t steiner_count(const PolygonWithHoles& polygon, const std::vector<RatRing>& pieces) {
   std::set<Point> input(polygon.outer().vertices().begin(), polygon.outer().vertices().end());
   for (const Polygon& hole : polygon.holes()) input.insert(hole.vertices().begin(), hole.vertices().end());

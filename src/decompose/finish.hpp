@@ -10,7 +10,6 @@
 
 namespace msum::decompose_detail {
 
-/// Ring vertices of the input with a right turn (interior angle above 180 degrees).
 /// Vertices of a ring (grid or rational) where it turns right: with outer rings counter-clockwise
 /// and holes clockwise, the corners whose interior angle exceeds 180 degrees.
 template <class RingT>
@@ -23,6 +22,7 @@ std::size_t reflex_count(const RingT& ring) {
   return r;
 }
 
+/// Ring vertices of the input with a right turn (interior angle above 180 degrees).
 std::size_t reflex_vertex_count(const PolygonWithHoles& polygon);
 
 /// True when decompose() takes its convex shortcut: no holes and no reflex vertex.

@@ -43,8 +43,6 @@ struct Similarity {
 
 bool horizontal(const Point& d) { return d.y == 0 && d.x > 0; }
 
-bool lex_less(const RatPoint& a, const RatPoint& b) { return compare_xy(a, b) == Sign::Negative; }
-
 }  // namespace
 
 Result<Decomposition> decompose_rational(const RatPolygonSet& set, const DecompositionOptions& options) {
@@ -89,14 +87,14 @@ Result<Decomposition> decompose_rational(const RatPolygonSet& set, const Decompo
       out.pieces.push_back(std::move(piece));
     }
   }
-  std::sort(input_vertices.begin(), input_vertices.end(), lex_less);
+  std::sort(input_vertices.begin(), input_vertices.end(), RatPointLess{});
   std::vector<RatPoint> steiner;
   for (const ConvexPiece& piece : out.pieces) {
     for (const RatPoint& p : piece) {
-      if (!std::binary_search(input_vertices.begin(), input_vertices.end(), p, lex_less)) steiner.push_back(p);
+      if (!std::binary_search(input_vertices.begin(), input_vertices.end(), p, RatPointLess{})) steiner.push_back(p);
     }
   }
-  std::sort(steiner.begin(), steiner.end(), lex_less);
+  std::sort(steiner.begin(), steiner.end(), RatPointLess{});
   metrics.steiner_points = static_cast<std::size_t>(
       std::unique(steiner.begin(), steiner.end(), [](const RatPoint& a, const RatPoint& b) { return compare_xy(a, b) == Sign::Zero; }) -
       steiner.begin());

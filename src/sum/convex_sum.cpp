@@ -24,13 +24,14 @@ std::size_t lowest_vertex(const RatRing& r) {
   return best;
 }
 
+// A piece without repeated or straight vertices; a two-vertex piece is a segment and stays as it
+// is: its two edges run there and back (angles in [0, pi) and [pi, 2 pi) from its lowest end),
+// which the merge takes as any other edge sequence.
+ConvexPiece clean(const ConvexPiece& p) { return p.size() == 2 ? p : without_straight_vertices(p); }
+
 }  // namespace
 
-ConvexPiece convex_sum(const ConvexPiece& a_in, const ConvexPiece& b_in) {
-  // A two-vertex b is a segment: its two edges run there and back (angles in [0, pi) and
-  // [pi, 2 pi) from its lowest end), which the merge below takes as any other edge sequence.
-  return detail::convex_sum_of_clean(without_straight_vertices(a_in), b_in.size() == 2 ? b_in : without_straight_vertices(b_in));
-}
+ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b) { return detail::convex_sum_of_clean(clean(a), clean(b)); }
 
 namespace detail {
 
@@ -64,7 +65,7 @@ ConvexPiece convex_sum_of_clean(const ConvexPiece& a, const ConvexPiece& b) {
 std::vector<ConvexPiece> cleaned(const std::vector<ConvexPiece>& pieces) {
   std::vector<ConvexPiece> out;
   out.reserve(pieces.size());
-  for (const ConvexPiece& p : pieces) out.push_back(p.size() == 2 ? p : without_straight_vertices(p));
+  for (const ConvexPiece& p : pieces) out.push_back(clean(p));
   return out;
 }
 

@@ -278,15 +278,8 @@ TightSet tight_set_of_convex(const std::vector<ConvexPiece>& sums, const std::fu
 }  // namespace detail
 
 TightSet tight_set_of_convex(const std::vector<ConvexPiece>& pieces) {
-  TightSet out;
-  if (pieces.empty()) return out;
-  std::vector<const RatRing*> rings;
-  for (const ConvexPiece& p : pieces) rings.push_back(&p);
-  const Arrangement arr(rings, /*keep_cancelled=*/true);
-  std::vector<char> covered(arr.faces().size());
-  for (std::uint32_t f = 0; f < covered.size(); ++f) covered[f] = arr.winding(f, 0) > 0;
-  out = detail::tight_set_of_map(arr, covered, pieces, /*both_ways_only=*/false);
-  return out;
+  // Operands with interiors: the open sums make up int(P) + Q, nothing more to test.
+  return detail::tight_set_of_convex(pieces, [](const RatPoint&) { return false; });
 }
 
 }  // namespace msum

@@ -110,7 +110,7 @@ std::vector<Input> load_file(const std::string& path, const std::string& label, 
     return out;
   }
   for (std::size_t k = 0; k < parsed.polygons.size(); ++k) {
-    ParsedInput one{parsed.file, {parsed.polygons[k]}, parsed.format, {}};
+    ParsedInput one{parsed.file, {parsed.polygons[k]}, parsed.format, {}, {}};
     Result<PolygonSet> set = to_polygon_set(one, grid.value());
     if (!set.ok()) {
       if (dropped) ++*dropped;

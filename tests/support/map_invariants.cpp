@@ -20,6 +20,7 @@ std::string map_invariant_violation(const PlanarMap& map) {
   if (map.faces()[0].outer != PlanarMap::kNone) return "the unbounded face has an outer cycle";
   for (std::uint32_t l = 0; l < map.label_count(); ++l)
     if (map.winding(0, l) != 0) return "non-zero winding in the unbounded face";
+  std::vector<RatPoint> interior;  // per bounded face, located all at once below
   for (std::uint32_t fi = 1; fi < map.faces().size(); ++fi) {
     const PlanarMap::Face& face = map.faces()[fi];
     const RatRing outer = map.cycle_points(face.outer);
@@ -33,8 +34,12 @@ std::string map_invariant_violation(const PlanarMap& map) {
         return (why << "face " << fi << ": interior point inside a hole", why.str());
       }
     }
-    const MapLocation at = map.locate(p);
-    if (at.kind != MapLocation::Kind::Face || at.index != fi) return (why << "face " << fi << ": its interior point locates elsewhere", why.str());
+    interior.push_back(p);
+  }
+  const std::vector<MapLocation> at = map.locate(interior);
+  for (std::uint32_t fi = 1; fi < map.faces().size(); ++fi) {
+    const MapLocation& where = at[fi - 1];
+    if (where.kind != MapLocation::Kind::Face || where.index != fi) return (why << "face " << fi << ": its interior point locates elsewhere", why.str());
   }
   for (std::uint32_t h = 0; h < he.size() && map.windings_defined(); ++h) {
     const std::uint32_t edge = h / 2;

@@ -3,7 +3,9 @@
 # byte of the output; also inputs that must fail cleanly however deep or large they claim to be (GeoJSON nesting, .dat counts).
 #
 # Not timing-flaky: every limit that must trip is far below the work (--timeout 0.001 while reading a 200,000-vertex file;
-# --timeout 0.3 in a union or planar map that takes seconds; --max-memory 1, below any process; a memory limit 20 MB above
+# --timeout 0.3 in a union that takes seconds, --timeout 1 in a planar map of two crossing combs that takes 3 s on
+# the -O2 build, after a reading stage that takes 0.02 s there and 0.3 s under ASan (0.3 s was too close: a loaded ASan
+# run reached it while still reading, regression: limits-stage-under-asan-load); --max-memory 1, below any process; a memory limit 20 MB above
 # this machine's own baseline, in a union that grows to hundreds of MB), and every limit that must not trip is far above it.
 source "$(dirname "$0")/common.bash"
 T="$DATA/cgal/test"
@@ -28,8 +30,8 @@ comb_dat() {
 zigzag big.dat 100000
 zigzag teeth.dat 1500
 square sq.dat 0 0 1
-comb_dat combv.dat 600 0
-comb_dat combh.dat 600 1
+comb_dat combv.dat 900 0
+comb_dat combh.dat 900 1
 sq="$TMP/sq.dat"
 big="$TMP/big.dat"
 
@@ -54,10 +56,10 @@ expect_err "time limit of 0.3 s reached .* while computing P \+ Q: taking the un
 run bench "$T/star_100_1.dat" "$T/star_100_2.dat" --union arrangement --repeat 3 --timeout 0.3
 expect_rc 5 "bench in the union"
 expect_err "while timing \(run 1 of 3\): computing P \+ Q: taking the union \(arrangement\)$" "bench: run and stage"
-run boolean "$TMP/combv.dat" "$TMP/combh.dat" --timeout 0.3
+run boolean "$TMP/combv.dat" "$TMP/combh.dat" --timeout 1
 expect_rc 5 "boolean of two crossing combs"
 expect_err "while computing A union B: building the planar map$" "boolean: stage"
-run bench "$TMP/combv.dat" "$TMP/combh.dat" --op intersection --timeout 0.3
+run bench "$TMP/combv.dat" "$TMP/combh.dat" --op intersection --timeout 1
 expect_rc 5 "bench --op of two crossing combs"
 expect_err "while timing \(run 1 of 5\): computing A intersection B: building the planar map$" "bench --op: stage"
 run decompose "$TMP/teeth.dat" --method min-convex --timeout 0.3

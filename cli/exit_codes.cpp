@@ -17,6 +17,7 @@ int exit_code_for(ErrorCode code) {
     case ErrorCode::SelfIntersection:
     case ErrorCode::HoleOutside:
     case ErrorCode::HoleCrossing:
+    case ErrorCode::Blocked:
       return kExitInvalidInput;
     case ErrorCode::OutOfRange:
     case ErrorCode::Inexact:

@@ -37,7 +37,8 @@ int run(int argc, char** argv, Command (*add_serve)(CLI::App&)) {
       "5 a limit reached (--timeout, --max-memory), 66 an input file cannot be opened or read,\n"
       "70 internal error (a bug).");
   const Command commands[] = {add_sum_command(app), add_decompose_command(app), add_bench_command(app),
-                              add_boolean_command(app), add_serve(app)};
+                              add_boolean_command(app), add_cspace_command(app), add_plan_command(app),
+                              add_serve(app)};
   if (unknown_command(argc, argv, std::begin(commands), std::end(commands))) return kExitUsage;
   try {
     app.parse(argc, argv);

@@ -44,7 +44,7 @@ struct SourceLocation {
 /// What is wrong with an input. The CLI maps each code to an exit status (DESIGN.md):
 /// Syntax..HoleCrossing -> 3 (invalid input), OutOfRange and Inexact -> 4 (outside the exact range),
 /// Unsupported -> 2 (usage), ResourceLimit -> 5 (a limit the caller set was reached), Io -> 66 (an
-/// input file cannot be opened or read).
+/// input file cannot be opened or read), Blocked -> 3 (a placement the input asks for is not free).
 enum class ErrorCode {
   Syntax,             ///< non-numeric token, truncated file, malformed WKT/GeoJSON
   EmptyRing,          ///< a ring with no vertices (CGAL writes an unbounded polygon this way)
@@ -60,6 +60,7 @@ enum class ErrorCode {
   Unsupported,        ///< a valid input that the chosen method does not accept (e.g. holes for greedy-convex)
   Io,                 ///< an input file that cannot be opened or read (missing, a directory, no permission)
   ResourceLimit,      ///< a time or memory limit of the caller's Budget was reached (budget.hpp, LimitExceeded)
+  Blocked,            ///< a placement the input asks for overlaps an obstacle (a plan's start or goal)
 };
 
 /// The code's name as in messages and JSON: "syntax", "empty-ring", ..., "unsupported".

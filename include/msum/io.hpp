@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "msum/apps.hpp"
 #include "msum/boolean.hpp"
 #include "msum/polygon.hpp"
 #include "msum/sum.hpp"
@@ -43,6 +44,28 @@ Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptio
 /// The same from text already in memory (`format_hint` is an extension such as ".wkt").
 Result<ParsedInput> parse_polygon_text(std::string_view text, std::string_view format_hint,
                                        const std::string& file_name = "<input>", const ParseOptions& options = {});
+
+/// A motion-planning scene in the discopygal JSON format: {"obstacles": [{"__class__":
+/// "ObstaclePolygon", "poly": [[x, y], ...]}, ...], "robots": [{"__class__": "RobotPolygon", "poly":
+/// [[x, y], ...], "start": [x, y], "end": [x, y]}]}, numbers read exactly from their text, the
+/// robot's vertices relative to its reference point, "end" the goal. Every polygon validated
+/// (errors name the file, the obstacle as polygon K, and the vertex). ErrorCode::Unsupported for
+/// several robots, a disc obstacle, or a robot that is not a polygon; Syntax for a scene without
+/// a robot; Io as parse_polygon_file.
+Result<Scene> parse_scene_file(const std::string& path);
+Result<Scene> parse_scene_text(std::string_view text, const std::string& file_name = "<scene>");
+
+/// A plain msum scene: the robot (one polygon, relative to its reference point) and the obstacles
+/// from polygon files of any input format, start and goal given. Errors as parse_polygon_file and
+/// from_rat_rings, naming the file and polygon; ErrorCode::Unsupported for a robot file that
+/// holds several polygons.
+Result<Scene> scene_from_files(const std::string& robot, const std::vector<std::string>& obstacles,
+                               const RatPoint& start, const RatPoint& goal);
+/// Every polygon of a parsed input, validated as exact rationals (from_rat_rings); errors name the
+/// file and polygon. A point or segment operand is ErrorCode::Unsupported.
+Result<RatPolygonSet> exact_polygons(const ParsedInput& input);
+/// "X,Y" as an exact point (each number as parse_polygon_file reads one); errors name `what`.
+Result<RatPoint> parse_exact_point(std::string_view text, const std::string& what);
 
 /// Most digits a number token may have (numerator and denominator of p/q together, or the
 /// mantissa of a decimal); with exponents limited to |e| <= 1000, every admissible number has
@@ -173,6 +196,9 @@ std::string write_geojson(const std::vector<RatPolygonWithHoles>& polygons, cons
 /// coordinates as exact strings such as "7/2"; "tight" only when given.
 std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const SumStats* stats = nullptr,
                        const TightSet* tight = nullptr);
+/// Exact JSON of a plan: {"reachable": bool, "shortest": bool, "start": ["x","y"], "goal": [...],
+/// "path": [["x","y"], ...] and "length": double (reachable only), "stats": {...}}.
+std::string write_plan_json(const PlanResult& result, const Scene& scene, bool shortest);
 /// Piece count, then each convex piece as a ring, exactly (msum decompose --format dat).
 std::string write_pieces_dat(const std::vector<ConvexPiece>& pieces);
 /// Exact JSON of decomposition pieces: {"pieces":[[["x","y"],...],...], "metrics":{...}}.
@@ -187,11 +213,22 @@ std::string to_double_string(double value);
 
 /// What an SVG picture shows; empty parts are left out.
 struct SvgScene {
+  /// What the legend calls the inputs and the sum (a configuration space: "obstacles", "robot",
+  /// "C-obstacles").
+  std::string p_name = "P", q_name = "Q", sum_name = "P + Q";
   std::vector<RatPolygonWithHoles> p, q;
   std::vector<ConvexPiece> pieces_p, pieces_q;
   std::vector<RatPolygonWithHoles> sum;
   std::vector<std::pair<RatPoint, RatPoint>> arrangement_edges;
   TightSet tight;  ///< drawn over the sum: points as dots, segments as thick lines
+  /// A plan: the robot placed at the start and at the goal (drawn like q), the path of its
+  /// reference point, and for an unreachable goal the free-space component of the start.
+  std::vector<RatPolygonWithHoles> placements;
+  std::vector<RatPoint> path;
+  std::vector<RatPoint> markers;  ///< start and goal, as rings
+  std::vector<RatPolygonWithHoles> free_region;
+  PointsAndSegments free_degenerate;
+  bool free_region_unbounded = false;  ///< the component also holds the unbounded face (legend note)
 };
 std::string write_svg(const SvgScene& scene);
 

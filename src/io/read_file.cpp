@@ -39,15 +39,14 @@ Result<ParsedInput> dispatch(std::string_view text, std::string_view format_hint
                             -1, -1, -1, ErrorCode::Unsupported);
 }
 
-/// The bytes of `path`, or an ErrorCode::Io error naming the file and the reason ("No such file or
-/// directory", "is a directory", "Permission denied"). std::ifstream opens a directory without
-/// complaint on Linux and then fails to read it, so that case is checked first.
 std::string lower_first(std::string s) {
   if (!s.empty()) s[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(s[0])));
   return s;
 }
 
-Result<std::string> read_whole_file(const std::string& path) {
+}  // namespace
+
+Result<std::string> detail::read_whole_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     return detail::read_error(path, "cannot open the file: it is a directory", -1, -1, -1, ErrorCode::Io);
@@ -72,8 +71,6 @@ Result<std::string> read_whole_file(const std::string& path) {
   return text;
 }
 
-}  // namespace
-
 Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptions& options) {
   std::string path = spec;
   int selector = 0;
@@ -91,7 +88,7 @@ Result<ParsedInput> parse_polygon_file(const std::string& spec, const ParseOptio
       }
     }
   }
-  auto text = read_whole_file(path);
+  auto text = detail::read_whole_file(path);
   if (!text) return text.error();
   // Messages name the polygon as given, selector included ("chain.dat:2").
   return dispatch(text.value(), path, selector > 0 ? spec : path, selector, options);

@@ -29,6 +29,11 @@ std::string token_excerpt(std::string_view token);
 Error read_error(const std::string& file, std::string message, int polygon = -1, int ring = -1, int vertex = -1,
                  ErrorCode code = ErrorCode::Syntax);
 
+/// The bytes of `path`, or an ErrorCode::Io error naming the file and the reason ("No such file or
+/// directory", "is a directory", "Permission denied"). std::ifstream opens a directory without
+/// complaint on Linux and then fails to read it, so that case is checked first.
+Result<std::string> read_whole_file(const std::string& path);
+
 /// `selector` is K of "FILE:K" (1-based), or 0 for none.
 Result<ParsedInput> read_dat(std::string_view text, const std::string& file, int selector);
 Result<ParsedInput> read_wkt(std::string_view text, const std::string& file);

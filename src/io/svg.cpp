@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// SVG picture of a sum: inputs, their convex pieces, the sum (even-odd fill), its arrangement and tight set.
+// SVG picture of a sum: inputs, their convex pieces, the sum (even-odd fill), its arrangement and tight set;
+// for a plan also the robot's placements, the path and the start's free-space component.
 #include <algorithm>
 #include <cstdio>
 
@@ -123,7 +124,12 @@ constexpr Layer kPiecesP{"pieces-p",
 constexpr Layer kPiecesQ{"pieces-q",
                          R"(fill="none" stroke="#238b45" stroke-width="0.6" stroke-opacity="0.6" stroke-dasharray="3 2")"};
 
+constexpr Layer kFreeRegion{"free-region", R"(fill="#fee391" fill-opacity="0.7" stroke="#cc4c02" stroke-width="1")"};
+constexpr Layer kPlacements{"placements", R"(fill="#a1d99b" fill-opacity="0.5" stroke="#238b45" stroke-width="1")"};
+
 constexpr const char* kTightColour = "#d94801";
+constexpr const char* kPathColour = "#6a51a3";
+constexpr const char* kFreeColour = "#cc4c02";
 constexpr double kTightDotRadiusPx = 3;
 
 void append_layer(std::string& out, const Layer& layer, const std::string& d) {
@@ -143,18 +149,45 @@ std::string edges_path(const Frame& f, const std::vector<std::pair<RatPoint, Rat
   return d;
 }
 
+void append_dot(std::string& out, const Frame& f, const RatPoint& p, double radius, const char* attributes) {
+  std::string xy = f.point(p);
+  std::size_t space = xy.find(' ');
+  out += "<circle cx=\"" + xy.substr(0, space) + "\" cy=\"" + xy.substr(space + 1) + "\" r=\"" + number(radius) + "\" " +
+         attributes + "/>\n";
+}
+
 /// Tight segments as thick lines and tight points as dots, over everything else.
 void append_tight(std::string& out, const Frame& f, const TightSet& tight) {
   if (tight.empty()) return;
   out += "<g id=\"tight\" fill=\"" + std::string(kTightColour) + "\" stroke=\"" + kTightColour +
          "\" stroke-width=\"3\" stroke-linecap=\"round\">\n";
   for (const auto& [a, b] : tight.segments) out += "<path d=\"M " + f.point(a) + " L " + f.point(b) + "\"/>\n";
-  for (const RatPoint& p : tight.points) {
-    std::string xy = f.point(p);
-    std::size_t space = xy.find(' ');
-    out += "<circle cx=\"" + xy.substr(0, space) + "\" cy=\"" + xy.substr(space + 1) + "\" r=\"" +
-           number(kTightDotRadiusPx) + "\" stroke=\"none\"/>\n";
+  for (const RatPoint& p : tight.points) append_dot(out, f, p, kTightDotRadiusPx, "stroke=\"none\"");
+  out += "</g>\n";
+}
+
+/// The path as a polyline with its start and goal marked.
+void append_path(std::string& out, const Frame& f, const std::vector<RatPoint>& path, const std::vector<RatPoint>& markers) {
+  if (path.size() >= 2) {
+    std::string d;
+    for (std::size_t i = 0; i < path.size(); ++i) d += (i == 0 ? "M " : " L ") + f.point(path[i]);
+    out += "<path id=\"path\" fill=\"none\" stroke=\"" + std::string(kPathColour) +
+           "\" stroke-width=\"2.5\" stroke-linejoin=\"round\" d=\"" + d + "\"/>\n";
   }
+  if (markers.empty()) return;
+  out += "<g id=\"markers\">\n";
+  for (const RatPoint& p : markers) {
+    append_dot(out, f, p, 5, ("fill=\"white\" stroke=\"" + std::string(kPathColour) + "\" stroke-width=\"2\"").c_str());
+  }
+  out += "</g>\n";
+}
+
+/// Zero-width parts of the free region: thin lines and small dots.
+void append_free_degenerate(std::string& out, const Frame& f, const PointsAndSegments& parts) {
+  if (parts.empty()) return;
+  out += "<g id=\"free-degenerate\" stroke=\"" + std::string(kFreeColour) + "\" stroke-width=\"2\">\n";
+  for (const auto& [a, b] : parts.segments) out += "<path d=\"M " + f.point(a) + " L " + f.point(b) + "\"/>\n";
+  for (const RatPoint& p : parts.points) append_dot(out, f, p, 2.5, ("fill=\"" + std::string(kFreeColour) + "\" stroke=\"none\"").c_str());
   out += "</g>\n";
 }
 
@@ -163,14 +196,21 @@ std::vector<std::pair<std::string, const char*>> legend_lines(const SvgScene& s)
   auto with_pieces = [](std::string text, std::size_t pieces) {
     return pieces == 0 ? text : text + "; " + plural(pieces, "convex piece", "convex pieces");
   };
-  if (!s.p.empty() || !s.pieces_p.empty()) lines.emplace_back(with_pieces("P: " + describe_set(s.p), s.pieces_p.size()), "#cb181d");
-  if (!s.q.empty() || !s.pieces_q.empty()) lines.emplace_back(with_pieces("Q: " + describe_set(s.q), s.pieces_q.size()), "#238b45");
-  if (!s.sum.empty()) lines.emplace_back("P + Q: " + describe_set(s.sum), "#08519c");
+  if (!s.p.empty() || !s.pieces_p.empty()) lines.emplace_back(with_pieces(s.p_name + ": " + describe_set(s.p), s.pieces_p.size()), "#cb181d");
+  if (!s.q.empty() || !s.pieces_q.empty()) lines.emplace_back(with_pieces(s.q_name + ": " + describe_set(s.q), s.pieces_q.size()), "#238b45");
+  if (!s.sum.empty()) lines.emplace_back(s.sum_name + ": " + describe_set(s.sum), "#08519c");
   if (!s.arrangement_edges.empty()) lines.emplace_back("arrangement: " + plural(s.arrangement_edges.size(), "edge", "edges"), "#525252");
   if (!s.tight.empty()) {
     lines.emplace_back("tight set: " + plural(s.tight.points.size(), "point", "points") + ", " +
                            plural(s.tight.segments.size(), "segment", "segments"),
                        kTightColour);
+  }
+  if (!s.placements.empty()) lines.emplace_back("robot at the start and at the goal", "#238b45");
+  if (s.path.size() >= 2) lines.emplace_back("path: " + plural(s.path.size() - 1, "segment", "segments"), kPathColour);
+  if (!s.free_region.empty() || !s.free_degenerate.empty() || s.free_region_unbounded) {
+    std::string text = "free space reachable from the start: " + describe_set(s.free_region);
+    if (s.free_region_unbounded) text += ", and all around the obstacles";
+    lines.emplace_back(text, kFreeColour);
   }
   return lines;
 }
@@ -199,6 +239,10 @@ std::string write_svg(const SvgScene& scene) {
     box.add(a);
     box.add(b);
   }
+  box.add(scene.placements);
+  box.add(scene.free_region);
+  for (const RatPoint& p : scene.path) box.add(p);
+  for (const RatPoint& p : scene.markers) box.add(p);
   for (const RatPoint& p : scene.tight.points) box.add(p);
   for (const auto& [a, b] : scene.tight.segments) {
     box.add(a);
@@ -211,13 +255,17 @@ std::string write_svg(const SvgScene& scene) {
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(f.width()) + "\" height=\"" +
          number(f.height()) + "\" viewBox=\"0 0 " + number(f.width()) + " " + number(f.height()) + "\">\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  append_layer(out, kFreeRegion, polygons_path(f, scene.free_region));
   append_layer(out, kSum, polygons_path(f, scene.sum));
   append_layer(out, kArrangement, edges_path(f, scene.arrangement_edges));
   append_layer(out, kP, polygons_path(f, scene.p));
   append_layer(out, kQ, polygons_path(f, scene.q));
   append_layer(out, kPiecesP, pieces_path(f, scene.pieces_p));
   append_layer(out, kPiecesQ, pieces_path(f, scene.pieces_q));
+  append_layer(out, kPlacements, polygons_path(f, scene.placements));
+  append_free_degenerate(out, f, scene.free_degenerate);
   append_tight(out, f, scene.tight);
+  append_path(out, f, scene.path, scene.markers);
   append_legend(out, lines);
   out += "</svg>\n";
   return out;

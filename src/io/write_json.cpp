@@ -2,11 +2,12 @@
 // Exact JSON writers: polygons (and decomposition pieces) with coordinates as "p/q" strings.
 #include <type_traits>
 
+#include "io/json_out.hpp"
 #include "msum/io.hpp"
 
 namespace msum {
 
-namespace {
+namespace detail {
 
 void append_ring(std::string& out, const RatRing& ring) {
   out += '[';
@@ -27,6 +28,37 @@ void append_polygon(std::string& out, const RatPolygonWithHoles& p) {
   }
   out += "]}";
 }
+
+void append_point(std::string& out, const RatPoint& p) {
+  out += "[\"" + to_exact_string(p.x()) + "\",\"" + to_exact_string(p.y()) + "\"]";
+}
+
+void append_tight(std::string& out, const TightSet& t) {
+  out += ",\n  \"tight\": {\"points\": [";
+  for (std::size_t i = 0; i < t.points.size(); ++i) {
+    if (i > 0) out += ',';
+    append_point(out, t.points[i]);
+  }
+  out += "], \"segments\": [";
+  for (std::size_t i = 0; i < t.segments.size(); ++i) {
+    if (i > 0) out += ',';
+    out += '[';
+    append_point(out, t.segments[i].first);
+    out += ',';
+    append_point(out, t.segments[i].second);
+    out += ']';
+  }
+  out += "]}";
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::append_point;
+using detail::append_polygon;
+using detail::append_ring;
+using detail::append_tight;
 
 // Appends `"key":value` for a count, after a comma unless it is the first field.
 void field(std::string& out, const char* key, std::uint64_t value, bool first = false) {
@@ -74,28 +106,6 @@ void append_metrics(std::string& out, const DecompositionMetrics& m) {
   field(out, "chord_length", m.chord_length);
   field(out, "milliseconds", m.milliseconds);
   out += "\n  }";
-}
-
-void append_point(std::string& out, const RatPoint& p) {
-  out += "[\"" + to_exact_string(p.x()) + "\",\"" + to_exact_string(p.y()) + "\"]";
-}
-
-void append_tight(std::string& out, const TightSet& t) {
-  out += ",\n  \"tight\": {\"points\": [";
-  for (std::size_t i = 0; i < t.points.size(); ++i) {
-    if (i > 0) out += ',';
-    append_point(out, t.points[i]);
-  }
-  out += "], \"segments\": [";
-  for (std::size_t i = 0; i < t.segments.size(); ++i) {
-    if (i > 0) out += ',';
-    out += '[';
-    append_point(out, t.segments[i].first);
-    out += ',';
-    append_point(out, t.segments[i].second);
-    out += ']';
-  }
-  out += "]}";
 }
 
 }  // namespace

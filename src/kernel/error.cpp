@@ -6,7 +6,7 @@
 namespace msum {
 
 namespace {
-constexpr detail::NameTable<ErrorCode, 14> kCodes{{{
+constexpr detail::NameTable<ErrorCode, 15> kCodes{{{
     {ErrorCode::Syntax, "syntax"},
     {ErrorCode::EmptyRing, "empty-ring"},
     {ErrorCode::TooFewVertices, "too-few-vertices"},
@@ -21,6 +21,7 @@ constexpr detail::NameTable<ErrorCode, 14> kCodes{{{
     {ErrorCode::Unsupported, "unsupported"},
     {ErrorCode::Io, "io"},
     {ErrorCode::ResourceLimit, "resource-limit"},
+    {ErrorCode::Blocked, "blocked"},
 }}};
 }  // namespace
 

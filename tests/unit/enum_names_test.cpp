@@ -52,7 +52,8 @@ TEST(EnumNames, UnionMethod) {
 }
 
 TEST(EnumNames, ErrorCode) {
-  expect_round_trip(enumerators<ErrorCode>(), parse_error_code, 14);
+  expect_round_trip(enumerators<ErrorCode>(), parse_error_code, 15);
+  EXPECT_EQ(to_string(ErrorCode::Blocked), "blocked");
   EXPECT_EQ(to_string(ErrorCode::ResourceLimit), "resource-limit");
   EXPECT_EQ(to_string(ErrorCode::Unsupported), "unsupported");
   EXPECT_EQ(to_string(ErrorCode::Io), "io");

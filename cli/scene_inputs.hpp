@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: Apache-2.0
+// The scene options of `msum cspace` and `msum plan`: a discopygal scene file, or the robot and
+// obstacle files with start and goal on the command line.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "msum/apps.hpp"
+
+namespace msum::cli {
+
+struct SceneOptions {
+  std::string scene;                   ///< SCENE.json (discopygal format)
+  std::string robot;                   ///< --robot FILE
+  std::vector<std::string> obstacles;  ///< --obstacle FILE (repeatable)
+  std::string start, goal;             ///< --start X,Y and --goal X,Y
+};
+
+/// Registers SCENE, --robot, --obstacle, --start and --goal.
+void add_scene_options(CLI::App& command, SceneOptions& options);
+
+/// Reads the scene that the options name. --start and --goal replace a scene file's own;
+/// `need_placements`: a plain scene must give both. Errors are library errors (ErrorCode
+/// Unsupported for contradictory options).
+Result<Scene> load_scene(const SceneOptions& options, bool need_placements);
+
+/// The name of the scene in messages: the scene file, or the robot file.
+std::string scene_name(const SceneOptions& options);
+
+}  // namespace msum::cli

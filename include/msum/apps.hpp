@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: Apache-2.0
+// Applications of exact sums: configuration-space obstacles and translational motion planning
+// in the closed free space (the paper's Section 1 and Fig. 4).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "msum/arrangement.hpp"
+#include "msum/kernel_metrics.hpp"
+#include "msum/sum.hpp"
+
+namespace msum {
+
+/// A polygonal robot translating among polygonal obstacles: the robot's vertices are relative to
+/// its reference point, and a placement z puts the robot at robot + z.
+struct Scene {
+  RatPolygonSet robot;      ///< one valid polygon (from_rat_rings), relative to the reference point
+  RatPolygonSet obstacles;  ///< valid polygons; they may overlap or touch
+  RatPoint start, goal;     ///< placements of the reference point
+};
+
+/// The configuration space of a translating robot R among obstacles O. A placement z is forbidden
+/// when the robot overlaps an obstacle's interior, int(R + z) meets int(O), i.e. z lies in
+/// C = int(O) + (-R); touching is allowed. C is the interior of `forbidden` = O + (-R) minus its
+/// tight set, so the closed free space is the complement of int(forbidden), plus `tight`
+/// (zero-width passages and exact-fit placements inside the forbidden polygons).
+struct ConfigurationSpace {
+  RatPolygonSet obstacles;  ///< the union of the obstacles (canonical)
+  RatPolygonSet forbidden;  ///< O + (-R), canonical
+  TightSet tight;           ///< free placements inside `forbidden`
+  SumStats stats;           ///< of the sum
+  double ms_union = 0;      ///< uniting the obstacles
+};
+
+/// O + (-R) with its tight set, O the union of `obstacles`. options.tight_set is implied.
+/// Errors: those of minkowski_sum (a budget's limit throws LimitExceeded).
+Result<ConfigurationSpace> configuration_space(const RatPolygonSet& obstacles, const RatPolygonSet& robot,
+                                               const SumOptions& options = {});
+
+/// The closed free space of a configuration space as a planar map: the forbidden polygons'
+/// boundaries and the tight segments, each face free where no forbidden polygon covers it, every
+/// edge free (a boundary or a tight segment), plus the isolated tight points. Immutable; queries
+/// are exact.
+class FreeSpace {
+ public:
+  explicit FreeSpace(const ConfigurationSpace& space);
+
+  /// z is a free placement: the robot at z overlaps no obstacle's interior. O(E).
+  bool contains(const RatPoint& z) const;
+  /// Every point of the closed segment [a, b] is free (a and b included). O(E) plus O(E) per
+  /// piece of [a, b] between the map's edges that it crosses or touches.
+  bool segment_free(const RatPoint& a, const RatPoint& b) const;
+  /// The connected component of the free space that holds z, or nullopt when z is not free.
+  /// Components are numbered from 0; an isolated tight point is a component of its own.
+  std::optional<std::uint32_t> component(const RatPoint& z) const;
+  /// The map's vertices in component c: the corners a shortest path may turn at.
+  std::vector<RatPoint> component_vertices(std::uint32_t c) const;
+  /// Component c as polygons (its free faces; empty for the unbounded face) and the parts of it
+  /// that bound no area: tight segments and points, and free boundary edges bordering no free face
+  /// of c. For pictures of an unreachable goal.
+  RatPolygonSet component_region(std::uint32_t c) const;
+  PointsAndSegments component_degenerate(std::uint32_t c) const;
+  /// True when c contains the unbounded face (it is not enclosed).
+  bool component_unbounded(std::uint32_t c) const;
+  const PlanarMap& map() const { return map_; }
+
+ private:
+  std::uint32_t face_component(std::uint32_t face) const;
+  PlanarMap map_;
+  std::vector<char> face_free_;
+  std::vector<RatPoint> tight_points_;    ///< sorted
+  std::vector<std::uint32_t> component_;  ///< by vertex, then edge, then face (kNone: not free)
+  std::uint32_t components_ = 0;
+  struct Box {
+    double lo_x, lo_y, hi_x, hi_y;
+  };
+  std::vector<Box> edge_boxes_;  ///< approximate boxes of the edges, widened by their error bound
+};
+
+struct PlanOptions {
+  /// The Euclidean shortest path (exact comparison of lengths: sums of square roots); otherwise
+  /// any path, found greedily (fewer visibility tests).
+  bool shortest = false;
+  SumOptions sum;  ///< for the configuration space
+};
+
+struct PlanStats {
+  std::size_t nodes = 0;             ///< visibility-graph nodes: the start component's vertices, start, goal
+  std::size_t visibility_tests = 0;  ///< segments tested for lying in the free space
+  std::size_t expanded = 0;          ///< nodes whose visibility was searched
+  double ms_cspace = 0;              ///< configuration space (union of the obstacles and the sum)
+  double ms_free_space = 0;          ///< the free-space map and its components
+  double ms_search = 0;              ///< the path search
+};
+
+struct PlanResult {
+  bool reachable = false;
+  /// Placements from start to goal (both included; a single point when they are equal); each
+  /// segment between consecutive placements lies in the closed free space.
+  std::vector<RatPoint> path;
+  double length = 0;  ///< the path's length (an approximation of the exact sum of square roots)
+  /// sum of |path[i + 1] - path[i]|, exactly: one term per segment.
+  std::vector<RationalRootTerm> length_terms;
+  ConfigurationSpace space;
+  /// Unreachable only: the free-space component of the start (region_polygons of its faces, and
+  /// its degenerate parts), which does not contain the goal.
+  RatPolygonSet start_component;
+  PointsAndSegments start_component_degenerate;
+  PlanStats stats;
+};
+
+/// A path for the robot's reference point from scene.start to scene.goal in the closed free space
+/// (contact allowed). The visibility graph of the free space (its map's vertices in the start's
+/// component, the start and the goal) is searched lazily: a node's visible neighbours are found
+/// when it is expanded, each by FreeSpace::segment_free; O(N^2 E) in the worst case for N nodes and
+/// E map edges. The graph holds a shortest path (it bends only at corners of the free space's
+/// boundary, tight segments included), so `shortest` is exact: A* with the straight-line distance to
+/// the goal, every comparison of lengths exact. Errors: ErrorCode::Blocked when the start or the
+/// goal is not free (the message names the obstacle the robot overlaps there), those of
+/// configuration_space otherwise.
+Result<PlanResult> plan_path(const Scene& scene, const PlanOptions& options = {});
+
+/// The index of an obstacle whose interior the robot at z overlaps, or nullopt when there is none.
+std::optional<std::size_t> overlapped_obstacle(const Scene& scene, const RatPoint& z);
+
+}  // namespace msum

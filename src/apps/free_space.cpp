@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: Apache-2.0
+// The closed free space of a configuration space as a planar map, with its connected components.
+//
+// The map holds the forbidden polygons' boundaries (label 0, so each face knows whether a
+// forbidden polygon covers it) and the tight segments (label 1, each once in each direction, so
+// that label 1 winds nowhere). Free: the faces of winding 0, every edge (a boundary edge borders
+// a free face; a tight edge is free by definition), every vertex, and the isolated tight points.
+// Components by union-find over vertices, edges and free faces: an edge joins its two ends and
+// the free faces beside it.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "kernel/budget_tick.hpp"
+#include "msum/apps.hpp"
+#include "msum/kernel_metrics.hpp"
+
+namespace msum {
+
+namespace {
+
+constexpr std::uint32_t kNone = PlanarMap::kNone;
+
+std::vector<WeightedSegment> free_space_segments(const ConfigurationSpace& space) {
+  std::vector<WeightedSegment> out;
+  auto add_ring = [&](const RatRing& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) out.push_back({ring[i], ring[(i + 1) % ring.size()], 1, 0});
+  };
+  for (const RatPolygonWithHoles& p : space.forbidden) {
+    add_ring(p.outer);
+    for (const RatRing& h : p.holes) add_ring(h);
+  }
+  for (const auto& [a, b] : space.tight.segments) {
+    out.push_back({a, b, 1, 1});
+    out.push_back({b, a, 1, 1});
+  }
+  return out;
+}
+
+// A double interval that holds the exact coordinate (RatPoint's bound |fx - x| <= 2^-51 |x|,
+// widened; an absolute term for coordinates below the normal range; unbounded when not finite).
+void widen(double v, double& lo, double& hi) {
+  if (!std::isfinite(v)) {
+    lo = -INFINITY;
+    hi = INFINITY;
+    return;
+  }
+  const double slack = std::fabs(v) * 0x1p-49 + 1e-300;
+  lo = std::min(lo, v - slack);
+  hi = std::max(hi, v + slack);
+}
+
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+
+}  // namespace
+
+FreeSpace::FreeSpace(const ConfigurationSpace& space) : tight_points_(space.tight.points) {
+  PlanarMapOptions options;
+  options.labels = 2;
+  map_ = PlanarMap(free_space_segments(space), options);
+  std::sort(tight_points_.begin(), tight_points_.end(), RatPointLess{});
+
+  // A map without segments (no obstacle) still has its unbounded face, free.
+  const std::size_t v_count = map_.vertices().size(), e_count = map_.edge_count();
+  const std::size_t f_count = std::max<std::size_t>(map_.faces().size(), 1);
+  face_free_.assign(f_count, 1);
+  for (std::uint32_t f = 0; f < map_.faces().size(); ++f) face_free_[f] = map_.winding(f, 0) <= 0;
+
+  // Union-find over vertices [0, V), edges [V, V + E), faces [V + E, V + E + F).
+  UnionFind uf(v_count + e_count + f_count);
+  std::vector<char> used(v_count + e_count + f_count, 0);
+  const auto& half = map_.halfedges();
+  edge_boxes_.resize(e_count);
+  for (std::uint32_t e = 0; e < e_count; ++e) {
+    detail::budget_tick();
+    const std::uint32_t node = static_cast<std::uint32_t>(v_count + e);
+    const std::uint32_t u = half[2 * e].origin, w = half[2 * e + 1].origin;
+    used[node] = used[u] = used[w] = 1;
+    uf.unite(node, u);
+    uf.unite(node, w);
+    for (std::uint32_t h : {2 * e, 2 * e + 1}) {
+      const std::uint32_t f = half[h].face;
+      if (face_free_[f]) {
+        used[v_count + e_count + f] = 1;
+        uf.unite(node, static_cast<std::uint32_t>(v_count + e_count + f));
+      }
+    }
+    Box& box = edge_boxes_[e];
+    box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (std::uint32_t x : {u, w}) {
+      widen(map_.vertices()[x].fx(), box.lo_x, box.hi_x);
+      widen(map_.vertices()[x].fy(), box.lo_y, box.hi_y);
+    }
+  }
+  if (face_free_[0]) used[v_count + e_count] = 1;  // the unbounded face, even with no edges
+  component_.assign(used.size(), kNone);
+  std::vector<std::uint32_t> id_of_root(used.size(), kNone);
+  for (std::uint32_t x = 0; x < used.size(); ++x) {
+    if (!used[x]) continue;
+    const std::uint32_t r = uf.find(x);
+    if (id_of_root[r] == kNone) id_of_root[r] = components_++;
+    component_[x] = id_of_root[r];
+  }
+}
+
+std::uint32_t FreeSpace::face_component(std::uint32_t face) const {
+  return component_[map_.vertices().size() + map_.edge_count() + face];
+}
+
+std::optional<std::uint32_t> FreeSpace::component(const RatPoint& z) const {
+  auto tight = std::lower_bound(tight_points_.begin(), tight_points_.end(), z, RatPointLess{});
+  if (tight != tight_points_.end() && *tight == z) {
+    return components_ + static_cast<std::uint32_t>(tight - tight_points_.begin());
+  }
+  const MapLocation where = map_.edge_count() == 0 ? MapLocation{} : map_.locate(z);
+  std::uint32_t c = kNone;
+  switch (where.kind) {
+    case MapLocation::Kind::Vertex: c = component_[where.index]; break;
+    case MapLocation::Kind::Edge: c = component_[map_.vertices().size() + where.index]; break;
+    case MapLocation::Kind::Face: c = face_component(where.index); break;
+  }
+  if (c == kNone) return std::nullopt;
+  return c;
+}
+
+bool FreeSpace::contains(const RatPoint& z) const { return component(z).has_value(); }
+
+bool FreeSpace::segment_free(const RatPoint& a, const RatPoint& b) const {
+  if (!contains(a) || !contains(b)) return false;
+  if (a == b) return true;
+  // Cut [a, b] at every point where it meets an edge; between two cuts it crosses no edge, so
+  // its midpoint's cell (a free or forbidden face, or an edge it runs along) is that of the piece.
+  Box query = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (const RatPoint* p : {&a, &b}) {
+    widen(p->fx(), query.lo_x, query.hi_x);
+    widen(p->fy(), query.lo_y, query.hi_y);
+  }
+  std::vector<RatPoint> cuts{a, b};
+  const auto& half = map_.halfedges();
+  for (std::uint32_t e = 0; e < edge_boxes_.size(); ++e) {
+    const Box& box = edge_boxes_[e];
+    if (box.hi_x < query.lo_x || box.lo_x > query.hi_x || box.hi_y < query.lo_y || box.lo_y > query.hi_y) continue;
+    detail::budget_tick();
+    const SegmentIntersection meet =
+        intersect_segments(a, b, map_.vertices()[half[2 * e].origin], map_.vertices()[half[2 * e + 1].origin]);
+    if (meet.kind == SegmentMeet::Disjoint) continue;
+    cuts.push_back(meet.first);
+    if (meet.kind == SegmentMeet::Overlap) cuts.push_back(meet.second);
+  }
+  std::sort(cuts.begin(), cuts.end(), RatPointLess{});
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<RatPoint> middles;
+  middles.reserve(cuts.size() - 1);
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) middles.push_back(midpoint(cuts[i], cuts[i + 1]));
+  const std::vector<MapLocation> where = middles.size() == 1 ? std::vector<MapLocation>{map_.locate(middles[0])}
+                                                             : map_.locate(middles);
+  for (const MapLocation& m : where) {
+    // A middle is never a vertex (vertices on [a, b] are cuts); on an edge or in a face.
+    if (m.kind == MapLocation::Kind::Face && !face_free_[m.index]) return false;
+  }
+  return true;
+}
+
+std::vector<RatPoint> FreeSpace::component_vertices(std::uint32_t c) const {
+  std::vector<RatPoint> out;
+  for (std::uint32_t v = 0; v < map_.vertices().size(); ++v) {
+    if (component_[v] == c) out.push_back(map_.vertices()[v]);
+  }
+  if (c >= components_ && c - components_ < tight_points_.size()) out.push_back(tight_points_[c - components_]);
+  return out;
+}
+
+bool FreeSpace::component_unbounded(std::uint32_t c) const { return face_component(0) == c; }
+
+RatPolygonSet FreeSpace::component_region(std::uint32_t c) const {
+  std::vector<char> in(map_.faces().size(), 0);
+  bool any = false;
+  for (std::uint32_t f = 1; f < map_.faces().size(); ++f) any |= (in[f] = face_component(f) == c && face_free_[f]) != 0;
+  if (!any) return {};
+  return map_.region_polygons(in);
+}
+
+PointsAndSegments FreeSpace::component_degenerate(std::uint32_t c) const {
+  if (c >= components_) {
+    PointsAndSegments out;
+    if (c - components_ < tight_points_.size()) out.points.push_back(tight_points_[c - components_]);
+    return out;
+  }
+  const std::size_t v_count = map_.vertices().size();
+  std::vector<char> edge_in(map_.edge_count(), 0), vertex_in(v_count, 0);
+  const auto& half = map_.halfedges();
+  for (std::uint32_t e = 0; e < edge_in.size(); ++e) {
+    edge_in[e] = component_[v_count + e] == c && !face_free_[half[2 * e].face] && !face_free_[half[2 * e + 1].face];
+  }
+  return map_.points_and_segments(edge_in, vertex_in);
+}
+
+}  // namespace msum

@@ -10,7 +10,7 @@
 #include "msum/apps.hpp"
 #include "msum/io.hpp"
 #include "output.hpp"
-#include "scene_inputs.hpp"
+#include "app_inputs.hpp"
 #include "stopwatch.hpp"
 
 namespace msum::cli {

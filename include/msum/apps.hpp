@@ -65,10 +65,26 @@ class FreeSpace {
   PointsAndSegments component_degenerate(std::uint32_t c) const;
   /// True when c contains the unbounded face (it is not enclosed).
   bool component_unbounded(std::uint32_t c) const;
+  /// Every component but the unbounded face's, as polygons and the parts that bound no area (as
+  /// component_region and component_degenerate): the free placements enclosed by forbidden ones.
+  RatPolygonSet enclosed_region() const;
+  PointsAndSegments enclosed_degenerate() const;
+  /// The free placement nearest to z (z itself when it is free), exactly: the nearest point of a
+  /// map edge or an isolated tight point, by exact squared distances. O(E).
+  RatPoint nearest(const RatPoint& z) const;
+  /// The least t >= 0 with z + t d free (d != 0): 0 when z is free, else where the ray from z first
+  /// meets an edge or an isolated tight point. nullopt when it meets none (no forbidden placement
+  /// lies ahead: only when z is free, or the map is empty). O(E).
+  std::optional<mpq_class> first_free_along(const RatPoint& z, const RatPoint& d) const;
   const PlanarMap& map() const { return map_; }
 
  private:
   std::uint32_t face_component(std::uint32_t face) const;
+  /// Faces (bounded, free) and edges and vertices chosen by a component filter.
+  template <class Keep>
+  RatPolygonSet region_where(Keep keep) const;
+  template <class Keep>
+  PointsAndSegments degenerate_where(Keep keep) const;
   PlanarMap map_;
   std::vector<char> face_free_;
   std::vector<RatPoint> tight_points_;    ///< sorted
@@ -122,6 +138,41 @@ struct PlanResult {
 /// goal is not free (the message names the obstacle the robot overlaps there), those of
 /// configuration_space otherwise.
 Result<PlanResult> plan_path(const Scene& scene, const PlanOptions& options = {});
+
+/// The translations t with Q + t inside P (the inner-fit region), exactly.
+struct Containment {
+  RatPolygonSet region;          ///< the regularised part, canonical
+  PointsAndSegments degenerate;  ///< placements that bound no area: exact fits (a point, a segment)
+  ConfigurationSpace space;      ///< of the frame B \ P and Q (for pictures)
+  bool empty() const { return region.empty() && degenerate.empty(); }
+  /// One placement: the lexicographically smallest point of the region and its degenerate parts.
+  std::optional<RatPoint> one() const;
+};
+
+/// {t : Q + t is a subset of P}. P is framed by a box B that exceeds it by more than Q's diameter
+/// on every side; a translation puts Q inside P exactly when Q + t misses int(B \ P) and lies
+/// inside B, i.e. when t is a free placement of the robot Q among the obstacle B \ P enclosed by
+/// the frame's C-obstacle: the free space's components other than the unbounded face's
+/// (FreeSpace::enclosed_region). Exact fits are the tight set's parts there. Errors: those of
+/// configuration_space.
+Result<Containment> containment(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options = {});
+
+/// The least translation v that separates Q from P: int(P) and int(Q + v) disjoint.
+struct Separation {
+  bool overlapping = false;  ///< int(P) and int(Q) overlap (v = 0 otherwise)
+  RatPoint vector;           ///< v, exact
+  mpq_class length2;         ///< |v|^2, exact
+  ConfigurationSpace space;  ///< of the obstacle P and the robot Q
+};
+
+/// The penetration depth: v is the free placement of Q among P nearest the origin
+/// (FreeSpace::nearest), which lies on the boundary of P + (-Q) or on its tight set. Errors: those of
+/// configuration_space.
+Result<Separation> separation(const RatPolygonSet& p, const RatPolygonSet& q, const SumOptions& options = {});
+/// The least v = t d (t >= 0) that separates them along the direction d != 0
+/// (FreeSpace::first_free_along). Bounded P and Q always separate along every direction.
+Result<Separation> separation_along(const RatPolygonSet& p, const RatPolygonSet& q, const RatPoint& d,
+                                    const SumOptions& options = {});
 
 /// The index of an obstacle whose interior the robot at z overlaps, or nullopt when there is none.
 std::optional<std::size_t> overlapped_obstacle(const Scene& scene, const RatPoint& z);

@@ -199,6 +199,11 @@ std::string write_json(const std::vector<RatPolygonWithHoles>& polygons, const S
 /// Exact JSON of a plan: {"reachable": bool, "shortest": bool, "start": ["x","y"], "goal": [...],
 /// "path": [["x","y"], ...] and "length": double (reachable only), "stats": {...}}.
 std::string write_plan_json(const PlanResult& result, const Scene& scene, bool shortest);
+/// {"overlapping": bool, "direction": ["dx","dy"] (when given), "vector": ["x","y"], "length2":
+/// "p/q", "length": double}.
+std::string write_separation_json(const Separation& separation, const RatPoint* direction = nullptr);
+/// {"fits": true, "placement": ["x","y"]} or {"fits": false}.
+std::string write_placement_json(const std::optional<RatPoint>& placement);
 /// Piece count, then each convex piece as a ring, exactly (msum decompose --format dat).
 std::string write_pieces_dat(const std::vector<ConvexPiece>& pieces);
 /// Exact JSON of decomposition pieces: {"pieces":[[["x","y"],...],...], "metrics":{...}}.

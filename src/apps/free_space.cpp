@@ -180,27 +180,123 @@ std::vector<RatPoint> FreeSpace::component_vertices(std::uint32_t c) const {
 
 bool FreeSpace::component_unbounded(std::uint32_t c) const { return face_component(0) == c; }
 
-RatPolygonSet FreeSpace::component_region(std::uint32_t c) const {
+template <class Keep>
+RatPolygonSet FreeSpace::region_where(Keep keep) const {
   std::vector<char> in(map_.faces().size(), 0);
   bool any = false;
-  for (std::uint32_t f = 1; f < map_.faces().size(); ++f) any |= (in[f] = face_component(f) == c && face_free_[f]) != 0;
+  for (std::uint32_t f = 1; f < map_.faces().size(); ++f) any |= (in[f] = face_free_[f] && keep(face_component(f))) != 0;
   if (!any) return {};
   return map_.region_polygons(in);
 }
 
-PointsAndSegments FreeSpace::component_degenerate(std::uint32_t c) const {
-  if (c >= components_) {
-    PointsAndSegments out;
-    if (c - components_ < tight_points_.size()) out.points.push_back(tight_points_[c - components_]);
-    return out;
-  }
+// Edges with no free face on either side (tight edges) in kept components, and the isolated tight
+// points of kept components.
+template <class Keep>
+PointsAndSegments FreeSpace::degenerate_where(Keep keep) const {
   const std::size_t v_count = map_.vertices().size();
   std::vector<char> edge_in(map_.edge_count(), 0), vertex_in(v_count, 0);
   const auto& half = map_.halfedges();
   for (std::uint32_t e = 0; e < edge_in.size(); ++e) {
-    edge_in[e] = component_[v_count + e] == c && !face_free_[half[2 * e].face] && !face_free_[half[2 * e + 1].face];
+    edge_in[e] = keep(component_[v_count + e]) && !face_free_[half[2 * e].face] && !face_free_[half[2 * e + 1].face];
   }
-  return map_.points_and_segments(edge_in, vertex_in);
+  PointsAndSegments out = map_.points_and_segments(edge_in, vertex_in);
+  for (std::uint32_t k = 0; k < tight_points_.size(); ++k) {
+    if (keep(components_ + k)) out.points.push_back(tight_points_[k]);
+  }
+  std::sort(out.points.begin(), out.points.end(), RatPointLess{});
+  return out;
+}
+
+RatPolygonSet FreeSpace::component_region(std::uint32_t c) const {
+  return region_where([c](std::uint32_t k) { return k == c; });
+}
+
+PointsAndSegments FreeSpace::component_degenerate(std::uint32_t c) const {
+  return degenerate_where([c](std::uint32_t k) { return k == c; });
+}
+
+RatPolygonSet FreeSpace::enclosed_region() const {
+  const std::uint32_t outside = face_component(0);
+  return region_where([outside](std::uint32_t k) { return k != outside; });
+}
+
+PointsAndSegments FreeSpace::enclosed_degenerate() const {
+  const std::uint32_t outside = face_component(0);
+  return degenerate_where([outside](std::uint32_t k) { return k != outside && k != kNone; });
+}
+
+namespace {
+
+mpq_class dot(const RatPoint& a, const RatPoint& b) { return a.x() * b.x() + a.y() * b.y(); }
+mpq_class cross2(const RatPoint& a, const RatPoint& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// The point of [a, b] nearest z, exactly (the projection clamped to the segment).
+RatPoint nearest_on_segment(const RatPoint& z, const RatPoint& a, const RatPoint& b) {
+  const RatPoint ab = b - a, az = z - a;
+  const mpq_class t = dot(az, ab), len2 = dot(ab, ab);
+  if (sgn(t) <= 0) return a;
+  if (t >= len2) return b;
+  const mpq_class s = t / len2;
+  return RatPoint(a.x() + s * ab.x(), a.y() + s * ab.y());
+}
+
+mpq_class distance2(const RatPoint& a, const RatPoint& b) {
+  const RatPoint d = a - b;
+  return dot(d, d);
+}
+
+}  // namespace
+
+RatPoint FreeSpace::nearest(const RatPoint& z) const {
+  if (contains(z)) return z;
+  std::optional<RatPoint> best;
+  mpq_class best2;
+  auto offer = [&](RatPoint p) {
+    mpq_class d2 = distance2(p, z);
+    if (!best || d2 < best2 || (d2 == best2 && RatPointLess{}(p, *best))) {
+      best = std::move(p);
+      best2 = std::move(d2);
+    }
+  };
+  const auto& half = map_.halfedges();
+  for (std::uint32_t e = 0; e < map_.edge_count(); ++e) {
+    detail::budget_tick();
+    offer(nearest_on_segment(z, map_.vertices()[half[2 * e].origin], map_.vertices()[half[2 * e + 1].origin]));
+  }
+  for (const RatPoint& p : tight_points_) offer(p);
+  MSUM_CHECK(best.has_value());  // z is not free, so some forbidden polygon, and its boundary, exists
+  return *best;
+}
+
+std::optional<mpq_class> FreeSpace::first_free_along(const RatPoint& z, const RatPoint& d) const {
+  if (contains(z)) return mpq_class(0);
+  std::optional<mpq_class> best;
+  auto offer = [&](mpq_class t) {
+    if (sgn(t) < 0) return;
+    if (!best || t < *best) best = std::move(t);
+  };
+  const mpq_class d2 = dot(d, d);
+  const auto& half = map_.halfedges();
+  for (std::uint32_t e = 0; e < map_.edge_count(); ++e) {
+    detail::budget_tick();
+    const RatPoint& a = map_.vertices()[half[2 * e].origin];
+    const RatPoint& b = map_.vertices()[half[2 * e + 1].origin];
+    const RatPoint ab = b - a, az = a - z;
+    const mpq_class denom = cross2(d, ab);
+    if (sgn(denom) != 0) {
+      // z + t d = a + s (b - a): t = (az x ab) / (d x ab), s = (az x d) / (d x ab).
+      const mpq_class s = cross2(az, d) / denom;
+      if (sgn(s) >= 0 && s <= 1) offer(cross2(az, ab) / denom);
+    } else if (sgn(cross2(az, d)) == 0) {  // along the ray's line: its nearer end
+      const mpq_class ta = dot(az, d) / d2, tb = dot(b - z, d) / d2;
+      offer(ta < tb ? ta : tb);
+    }
+  }
+  for (const RatPoint& p : tight_points_) {
+    const RatPoint zp = p - z;
+    if (sgn(cross2(zp, d)) == 0) offer(dot(zp, d) / d2);
+  }
+  return best;
 }
 
 }  // namespace msum

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// Exact JSON of a motion plan: reachability, the path's placements as exact strings, its length.
+// Exact JSON of the applications' answers: a motion plan (reachability, the path, its length),
+// a separation (the vector and its squared length) and a single containment placement.
+#include <cmath>
+
 #include "io/json_out.hpp"
 #include "msum/io.hpp"
 
@@ -36,6 +39,28 @@ std::string write_plan_json(const PlanResult& r, const Scene& scene, bool shorte
          ", \"ms_cspace\": " + to_double_string(s.ms_cspace) + ", \"ms_free_space\": " + to_double_string(s.ms_free_space) +
          ", \"ms_search\": " + to_double_string(s.ms_search) + "}\n}\n";
   return out;
+}
+
+std::string write_separation_json(const Separation& s, const RatPoint* direction) {
+  std::string out = "{\n  \"overlapping\": ";
+  out += s.overlapping ? "true" : "false";
+  if (direction != nullptr) {
+    out += ",\n  \"direction\": ";
+    detail::append_point(out, *direction);
+  }
+  out += ",\n  \"vector\": ";
+  detail::append_point(out, s.vector);
+  out += ",\n  \"length2\": \"" + to_exact_string(s.length2) + "\"";
+  out += ",\n  \"length\": " + to_double_string(std::sqrt(s.length2.get_d()));
+  out += "\n}\n";
+  return out;
+}
+
+std::string write_placement_json(const std::optional<RatPoint>& placement) {
+  if (!placement) return "{\"fits\": false}\n";
+  std::string out = "{\"fits\": true, \"placement\": ";
+  detail::append_point(out, *placement);
+  return out + "}\n";
 }
 
 }  // namespace msum

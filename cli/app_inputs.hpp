@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The scene options of `msum cspace` and `msum plan`: a discopygal scene file, or the robot and
-// obstacle files with start and goal on the command line.
+// Inputs of the application commands: the scene options of `msum cspace` and `msum plan` (a
+// discopygal scene file, or the robot and obstacle files with start and goal on the command
+// line), and exact polygon files for `msum contain` and `msum separate`.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -28,5 +29,9 @@ Result<Scene> load_scene(const SceneOptions& options, bool need_placements);
 
 /// The name of the scene in messages: the scene file, or the robot file.
 std::string scene_name(const SceneOptions& options);
+
+/// A polygon file of any input format, every polygon validated as exact rationals (the apps take
+/// any rational input; the sums map it onto a grid themselves where one fits).
+Result<RatPolygonSet> load_exact_polygons(const std::string& path);
 
 }  // namespace msum::cli

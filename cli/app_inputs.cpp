@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Scene options of the configuration-space and planning commands, and reading the scene they name.
-#include "scene_inputs.hpp"
+// Scene options of the configuration-space and planning commands, the scene they name, and exact polygon files.
+#include "app_inputs.hpp"
 
 #include "msum/io.hpp"
 #include "msum/budget.hpp"
@@ -27,6 +27,13 @@ void add_scene_options(CLI::App& command, SceneOptions& options) {
       ->type_name("FILE");
   command.add_option("--start", options.start, "Start placement of the reference point, X,Y (exact numbers)")->type_name("X,Y");
   command.add_option("--goal", options.goal, "Goal placement of the reference point, X,Y (exact numbers)")->type_name("X,Y");
+}
+
+Result<RatPolygonSet> load_exact_polygons(const std::string& path) {
+  const Stage reading("reading " + path);
+  auto parsed = parse_polygon_file(path);
+  if (!parsed) return parsed.error();
+  return exact_polygons(parsed.value());
 }
 
 std::string scene_name(const SceneOptions& options) { return options.scene.empty() ? options.robot : options.scene; }

@@ -58,6 +58,8 @@ msum_module(arrangement DEPS msum_polygon)
 msum_module(decompose DEPS msum_arrangement)
 msum_module(sum DEPS msum_decompose msum_arrangement)
 msum_module(apps DEPS msum_sum)
+find_package(Threads REQUIRED)
+target_link_libraries(msum_apps PUBLIC Threads::Threads)  # the NFP batch's worker threads
 msum_module(io DEPS msum_apps)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(msum_io PRIVATE nlohmann_json::nlohmann_json)

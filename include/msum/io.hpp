@@ -9,6 +9,7 @@
 
 #include "msum/apps.hpp"
 #include "msum/boolean.hpp"
+#include "msum/nesting.hpp"
 #include "msum/polygon.hpp"
 #include "msum/sum.hpp"
 
@@ -66,6 +67,14 @@ Result<Scene> scene_from_files(const std::string& robot, const std::vector<std::
 Result<RatPolygonSet> exact_polygons(const ParsedInput& input);
 /// "X,Y" as an exact point (each number as parse_polygon_file reads one); errors name `what`.
 Result<RatPoint> parse_exact_point(std::string_view text, const std::string& what);
+
+/// An ESICUP strip-packing instance: {"name", "items": [{"id", "demand", "allowed_orientations":
+/// [degrees], "shape": {"type": "simple_polygon", "data": [[x, y], ...]}}], "strip_height"} (or the
+/// PascalCase keys of older files), numbers exact. Items validated (errors name the item as
+/// polygon K and the vertex); a non-numeric orientation is "unknown orientation value"
+/// (ErrorCode::Syntax); a shape that is not a simple_polygon is ErrorCode::Unsupported.
+Result<NestingInstance> parse_nesting_file(const std::string& path);
+Result<NestingInstance> parse_nesting_text(std::string_view text, const std::string& file_name = "<instance>");
 
 /// Most digits a number token may have (numerator and denominator of p/q together, or the
 /// mantissa of a decimal); with exponents limited to |e| <= 1000, every admissible number has
@@ -202,6 +211,14 @@ std::string write_plan_json(const PlanResult& result, const Scene& scene, bool s
 /// {"overlapping": bool, "direction": ["dx","dy"] (when given), "vector": ["x","y"], "length2":
 /// "p/q", "length": double}.
 std::string write_separation_json(const Separation& separation, const RatPoint* direction = nullptr);
+/// JSON lines of msum nfp: a header {"type": "instance", "name", "oriented_items": [{"item",
+/// "orientation", "cos", "sin", "exact", "error_degrees", "reference"}], "tolerance_degrees",
+/// "strip_length", "strip_height", "nfps", "sums", "from_cache"}, then per ordered pair {"type":
+/// "nfp", "a": {"item", "orientation"}, "b": {...}, "polygons", "area", "tight"} and per oriented
+/// item {"type": "ifp", "b": {...}, "polygons", "area", "tight"}; each line ends in '\n'.
+std::string write_nfp_header(const NfpSet& set, const NestingInstance& instance, double tolerance_degrees);
+std::string write_nfp_line(const NfpSet& set, const NestingInstance& instance, const NoFitPolygon& nfp);
+std::string write_ifp_line(const NfpSet& set, const NestingInstance& instance, const InnerFit& ifp);
 /// {"fits": true, "placement": ["x","y"]} or {"fits": false}.
 std::string write_placement_json(const std::optional<RatPoint>& placement);
 /// Piece count, then each convex piece as a ring, exactly (msum decompose --format dat).

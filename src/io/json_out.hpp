@@ -15,6 +15,8 @@ void append_ring(std::string& out, const RatRing& ring);
 void append_polygon(std::string& out, const RatPolygonWithHoles& p);
 /// ["x","y"].
 void append_point(std::string& out, const RatPoint& p);
+/// {"points": [...], "segments": [...]} on one line.
+void append_tight_object(std::string& out, const TightSet& t);
 /// `,\n  "tight": {"points": [...], "segments": [...]}`.
 void append_tight(std::string& out, const TightSet& t);
 

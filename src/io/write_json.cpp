@@ -33,8 +33,8 @@ void append_point(std::string& out, const RatPoint& p) {
   out += "[\"" + to_exact_string(p.x()) + "\",\"" + to_exact_string(p.y()) + "\"]";
 }
 
-void append_tight(std::string& out, const TightSet& t) {
-  out += ",\n  \"tight\": {\"points\": [";
+void append_tight_object(std::string& out, const TightSet& t) {
+  out += "{\"points\": [";
   for (std::size_t i = 0; i < t.points.size(); ++i) {
     if (i > 0) out += ',';
     append_point(out, t.points[i]);
@@ -49,6 +49,11 @@ void append_tight(std::string& out, const TightSet& t) {
     out += ']';
   }
   out += "]}";
+}
+
+void append_tight(std::string& out, const TightSet& t) {
+  out += ",\n  \"tight\": ";
+  append_tight_object(out, t);
 }
 
 }  // namespace detail

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: Apache-2.0
+// `msum nfp INSTANCE.json`: the exact no-fit polygons of every ordered pair of oriented items of a
+// nesting instance, and their inner-fit polygons in the strip, as JSON lines.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "limits.hpp"
+#include "method_options.hpp"
+#include "msum/io.hpp"
+#include "msum/nesting.hpp"
+#include "output.hpp"
+#include "stopwatch.hpp"
+
+namespace msum::cli {
+
+namespace {
+
+struct NfpArgs {
+  LimitOptions limits;
+  std::string instance, output, strip_length;
+  MethodOptions method;
+  unsigned threads = 0;
+  double tolerance = 1e-6;
+  bool summary = false;
+  CLI::Option* summary_option = nullptr;
+};
+
+int run_nfp(const NfpArgs& args) {
+  auto sum = to_sum_options(args.method);
+  if (!sum) return report(sum.error());
+  if (!(args.tolerance > 0)) return report(kExitUsage, "--tolerance must be positive (degrees)");
+  auto instance = [&] {
+    const Stage reading("reading " + args.instance);
+    return parse_nesting_file(args.instance);
+  }();
+  if (!instance) return report(instance.error());
+  NfpOptions options;
+  options.threads = args.threads;
+  options.tolerance_degrees = args.tolerance;
+  options.sum = sum.value();
+  if (!args.strip_length.empty()) {
+    auto p = parse_exact_point(args.strip_length + ",0", "--strip-length");
+    if (!p) return report(p.error());
+    if (sgn(p.value().x()) <= 0) return report(kExitUsage, "--strip-length must be positive");
+    options.strip_length = p.value().x();
+  }
+  // Each worker runs under the command's limits (time left, memory); progress is this thread's.
+  std::optional<Limits> worker_limits;
+  if (Budget* budget = active_budget()) {
+    worker_limits = budget->limits();
+    worker_limits->progress = nullptr;
+    if (worker_limits->timeout) {
+      const auto spent = std::chrono::nanoseconds(static_cast<std::int64_t>(budget->elapsed_seconds() * 1e9));
+      worker_limits->timeout = *worker_limits->timeout - spent;
+    }
+    options.limits = &*worker_limits;
+  }
+  Stage summing("summing no-fit polygons", "sum");
+  options.progress = [&summing](std::size_t done, std::size_t total) { summing.at(done, total); };
+  Stopwatch clock;
+  auto set = no_fit_polygons(instance.value(), options);
+  if (!set) return report(set.error());
+  const double ms = clock.milliseconds();
+  const NfpSet& s = set.value();
+  {
+    const Stage writing("writing the output");
+    std::string text = write_nfp_header(s, instance.value(), args.tolerance);
+    for (const NoFitPolygon& nfp : s.nfps) text += write_nfp_line(s, instance.value(), nfp);
+    for (const InnerFit& ifp : s.ifps) text += write_ifp_line(s, instance.value(), ifp);
+    if (int rc = write_output(args.output, text); rc != kExitOk) return rc;
+  }
+  const bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();
+  if (summary) {
+    std::cerr << "msum nfp " << args.instance << '\n'
+              << "  " << s.oriented.size() << " oriented items, " << s.nfps.size() << " no-fit polygons (" << s.sums
+              << " sums, " << s.from_cache << " from the cache or mirrored), " << s.ifps.size() << " inner-fit polygons; "
+              << ms << " ms\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_nfp_command(CLI::App& app) {
+  auto args = std::make_shared<NfpArgs>();
+  CLI::App* cmd = app.add_subcommand("nfp", "No-fit and inner-fit polygons of a nesting instance (ESICUP JSON), exactly");
+  cmd->footer(
+      "One JSON line per ordered pair of (item, orientation): the NFP A + -(B - b0) with b0 B's first\n"
+      "vertex, and its perfect fits as the tight set; then one line per (item, orientation) with its\n"
+      "inner-fit polygon in the strip [0, length] x [0, strip_height]. A header line first records the\n"
+      "rotations: multiples of 90 degrees are exact, other angles rational within --tolerance.\n"
+      "Identical bytes for any --threads. Example: msum nfp shirts.json --threads 2 -o shirts.nfp.jsonl");
+  cmd->add_option("INSTANCE", args->instance, "ESICUP strip-packing instance (JSON)")->required()->type_name("FILE");
+  cmd->add_option("--threads", args->threads, "Worker threads [default: all cores]")->check(CLI::Range(0u, 1024u));
+  cmd->add_option("--tolerance", args->tolerance, "Largest rotation error allowed for angles that are not multiples of 90, in degrees")
+      ->capture_default_str();
+  cmd->add_option("--strip-length", args->strip_length,
+                  "Strip length for the inner-fit polygons [default: the sum of demand x widest width]")
+      ->type_name("L");
+  cmd->add_option("-o,--output", args->output, "Write the lines to FILE instead of stdout")->type_name("FILE");
+  args->summary_option = cmd->add_flag("--summary,!--no-summary", args->summary,
+                                       "Print a human summary on stderr [default: only with -o]");
+  add_method_options(*cmd, args->method);
+  add_limit_options(*cmd, args->limits);
+  return {cmd, [args] { return run_with_limits(args->limits, [&] { return run_nfp(*args); }); }};
+}
+
+}  // namespace msum::cli

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Benchmarks: msum_bench, msum_decompose_bench and msum_sweep_bench (Google Benchmark) and, with
-# MSUM_CGAL_ORACLE, msum_compare_cgal and msum_compare_booleans.
+# MSUM_CGAL_ORACLE, msum_compare_cgal, msum_compare_booleans and msum_compare_nfp.
 find_package(benchmark REQUIRED)
 include(${PROJECT_SOURCE_DIR}/tests/support/CMakeLists.txt)
 
@@ -26,5 +26,8 @@ if(MSUM_CGAL_ORACLE)
   add_executable(msum_compare_booleans ${CMAKE_CURRENT_SOURCE_DIR}/compare_booleans.cpp)
   target_link_libraries(msum_compare_booleans PRIVATE msum_cgal_bridge msum_testsupport msum)
   target_compile_definitions(msum_compare_booleans PRIVATE MSUM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  add_executable(msum_compare_nfp ${CMAKE_CURRENT_SOURCE_DIR}/compare_nfp.cpp)
+  target_link_libraries(msum_compare_nfp PRIVATE msum_cgal_bridge msum_testsupport msum)
+  target_compile_definitions(msum_compare_nfp PRIVATE MSUM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endif()
 add_subdirectory(experiments)

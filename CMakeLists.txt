@@ -74,8 +74,7 @@ if(MSUM_BUILD_CLI)
   # the HTTP server linked in. `msum serve` runs msum-serve, so that msum itself does not load
   # Debian's cpp-httplib and the TLS, zlib and brotli libraries it needs (4.7 MB of RSS per run).
   file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-  set(serve_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_api.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_main.cpp)
+  set(serve_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_main.cpp)
   list(REMOVE_ITEM cli_srcs ${serve_srcs} ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
   add_library(msum_cli_common OBJECT ${cli_srcs})
   target_include_directories(msum_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -140,4 +140,16 @@ int run_with_limits(const LimitOptions& o, const std::function<int()>& command) 
   }
 }
 
+std::optional<Limits> limits_for_workers() {
+  Budget* budget = active_budget();
+  if (budget == nullptr) return std::nullopt;
+  Limits limits = budget->limits();
+  limits.progress = nullptr;
+  if (limits.timeout) {
+    const auto spent = std::chrono::nanoseconds(static_cast<std::int64_t>(budget->elapsed_seconds() * 1e9));
+    limits.timeout = *limits.timeout - spent;
+  }
+  return limits;
+}
+
 }  // namespace msum::cli

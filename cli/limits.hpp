@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
+
+#include "msum/budget.hpp"
 
 namespace msum::cli {
 
@@ -26,5 +29,9 @@ void add_limit_options(CLI::App& command, LimitOptions& options);
 /// line on stderr (elapsed time, the stage chain, a bar where the stage knows its total) when
 /// stderr is a terminal or MSUM_PROGRESS=always, unless --quiet; the line is cleared at the end.
 int run_with_limits(const LimitOptions& options, const std::function<int()>& command);
+
+/// The limits of this thread's active Budget for worker threads (each runs its own Budget): the
+/// time already spent taken off the timeout, no progress callback. None without an active Budget.
+std::optional<Limits> limits_for_workers();
 
 }  // namespace msum::cli

@@ -46,17 +46,8 @@ int run_nfp(const NfpArgs& args) {
     if (sgn(p.value().x()) <= 0) return report(kExitUsage, "--strip-length must be positive");
     options.strip_length = p.value().x();
   }
-  // Each worker runs under the command's limits (time left, memory); progress is this thread's.
-  std::optional<Limits> worker_limits;
-  if (Budget* budget = active_budget()) {
-    worker_limits = budget->limits();
-    worker_limits->progress = nullptr;
-    if (worker_limits->timeout) {
-      const auto spent = std::chrono::nanoseconds(static_cast<std::int64_t>(budget->elapsed_seconds() * 1e9));
-      worker_limits->timeout = *worker_limits->timeout - spent;
-    }
-    options.limits = &*worker_limits;
-  }
+  const std::optional<Limits> worker_limits = limits_for_workers();
+  if (worker_limits) options.limits = &*worker_limits;
   Stage summing("summing no-fit polygons", "sum");
   options.progress = [&summing](std::size_t done, std::size_t total) { summing.at(done, total); };
   Stopwatch clock;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace msum::cli {
 
@@ -15,18 +16,17 @@ struct ApiResponse {
 };
 
 struct ApiLimits {
-  std::chrono::nanoseconds request_timeout{std::chrono::seconds(30)};
+  std::optional<std::chrono::nanoseconds> request_timeout{std::chrono::seconds(30)};  ///< none: unbounded
   /// Heap bytes one request may hold (heap_accounting.hpp; enable_heap_accounting() must have run).
   std::optional<std::size_t> max_memory_bytes;
 };
 
-/// POST /api/sum, /api/decompose and /api/boolean: {"inputs": [{"name", "text"}, ...],
-/// "options": {...}} (docs/cli.md, "msum serve"). A 200 body is exactly what the CLI prints
-/// with --format json for the same inputs and options (with "details": true, /api/sum adds a
-/// top-level "details" key); errors are {"error": message, "exit_code": the CLI's status, ...}.
-ApiResponse api_sum(const std::string& body, const ApiLimits& limits);
-ApiResponse api_decompose(const std::string& body, const ApiLimits& limits);
-ApiResponse api_boolean(const std::string& body, const ApiLimits& limits);
+/// POST /api/NAME for NAME in sum, decompose, boolean, cspace, plan, contain, separate and nfp:
+/// {"inputs": [{"name", "text"}, ...], "options": {...}} (docs/cli.md, "msum serve"). A 200 body
+/// is exactly what the CLI prints with --format json for the same inputs and options (with
+/// "details": true, sum adds a top-level "details" key; nfp's JSON lines come as one object);
+/// errors are {"error": message, "exit_code": the CLI's status, ...}. An unknown NAME is 404.
+ApiResponse api_request(std::string_view operation, const std::string& body, const ApiLimits& limits);
 
 /// {"error": message} with `status` (400, 404, 413, ...), for the HTTP layer's own refusals.
 ApiResponse api_error(int status, const std::string& message);

@@ -96,14 +96,8 @@ void add_routes(httplib::Server& server, const ApiLimits& limits) {
   server.Get("/api/options", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(options_json(), "application/json");
   });
-  server.Post("/api/sum", [limits](const httplib::Request& req, httplib::Response& res) {
-    reply(res, api_sum(req.body, limits));
-  });
-  server.Post("/api/decompose", [limits](const httplib::Request& req, httplib::Response& res) {
-    reply(res, api_decompose(req.body, limits));
-  });
-  server.Post("/api/boolean", [limits](const httplib::Request& req, httplib::Response& res) {
-    reply(res, api_boolean(req.body, limits));
+  server.Post(R"(/api/([a-z]+))", [limits](const httplib::Request& req, httplib::Response& res) {
+    reply(res, api_request(req.matches[1].str(), req.body, limits));
   });
   // Statuses httplib sets by itself (404 no route, 413 body too large, 400 bad HTTP) get a JSON body too.
   server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
@@ -189,7 +183,8 @@ Command add_serve_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("serve", kServeDescription);
   cmd->footer(
       "Routes: GET / (the page), GET /assets/NAME, GET /api/examples, /api/options, POST /api/sum, /api/decompose,\n"
-      "/api/boolean (JSON in, the CLI's --format json out; see docs/cli.md). Ctrl-C or SIGTERM stops.\n"
+      "/api/boolean, /api/cspace, /api/plan, /api/contain, /api/separate, /api/nfp (JSON in, the CLI's --format\n"
+      "json out; see docs/cli.md). Ctrl-C or SIGTERM stops.\n"
       "Example: msum serve --port 8080, then open http://127.0.0.1:8080/");
   cmd->add_option("--port", args->port, "TCP port (0: any free port, printed)")->capture_default_str()->check(CLI::Range(0, 65535));
   cmd->add_option("--host", args->host, "Address to listen on (beyond loopback anyone who can reach it may use it)")

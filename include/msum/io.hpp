@@ -62,6 +62,9 @@ Result<Scene> parse_scene_text(std::string_view text, const std::string& file_na
 /// holds several polygons.
 Result<Scene> scene_from_files(const std::string& robot, const std::vector<std::string>& obstacles,
                                const RatPoint& start, const RatPoint& goal);
+/// The same from inputs already parsed (msum serve and msum batch read texts).
+Result<Scene> scene_from_inputs(const ParsedInput& robot, const std::vector<ParsedInput>& obstacles, const RatPoint& start,
+                                const RatPoint& goal);
 /// Every polygon of a parsed input, validated as exact rationals (from_rat_rings); errors name the
 /// file and polygon. A point or segment operand is ErrorCode::Unsupported.
 Result<RatPolygonSet> exact_polygons(const ParsedInput& input);

@@ -184,28 +184,37 @@ Result<RatPoint> parse_exact_point(std::string_view text, const std::string& wha
   return RatPoint(std::move(xy[0]), std::move(xy[1]));
 }
 
-Result<Scene> scene_from_files(const std::string& robot, const std::vector<std::string>& obstacles,
-                               const RatPoint& start, const RatPoint& goal) {
+Result<Scene> scene_from_inputs(const ParsedInput& robot, const std::vector<ParsedInput>& obstacles, const RatPoint& start,
+                                const RatPoint& goal) {
   Scene scene;
-  auto parsed_robot = parse_polygon_file(robot);
-  if (!parsed_robot) return parsed_robot.error();
-  auto robot_set = exact_polygons(parsed_robot.value());
+  auto robot_set = exact_polygons(robot);
   if (!robot_set) return robot_set.error();
   if (robot_set.value().size() != 1) {
-    return detail::read_error(robot, "the robot is one polygon; the file holds " + std::to_string(robot_set.value().size()),
+    return detail::read_error(robot.file, "the robot is one polygon; the file holds " + std::to_string(robot_set.value().size()),
                               -1, -1, -1, ErrorCode::Unsupported);
   }
   scene.robot = std::move(robot_set.value());
-  for (const std::string& file : obstacles) {
-    auto parsed = parse_polygon_file(file);
-    if (!parsed) return parsed.error();
-    auto set = exact_polygons(parsed.value());
+  for (const ParsedInput& parsed : obstacles) {
+    auto set = exact_polygons(parsed);
     if (!set) return set.error();
     for (RatPolygonWithHoles& p : set.value()) scene.obstacles.push_back(std::move(p));
   }
   scene.start = start;
   scene.goal = goal;
   return scene;
+}
+
+Result<Scene> scene_from_files(const std::string& robot, const std::vector<std::string>& obstacles,
+                               const RatPoint& start, const RatPoint& goal) {
+  auto parsed_robot = parse_polygon_file(robot);
+  if (!parsed_robot) return parsed_robot.error();
+  std::vector<ParsedInput> parsed_obstacles;
+  for (const std::string& file : obstacles) {
+    auto parsed = parse_polygon_file(file);
+    if (!parsed) return parsed.error();
+    parsed_obstacles.push_back(std::move(parsed.value()));
+  }
+  return scene_from_inputs(parsed_robot.value(), parsed_obstacles, start, goal);
 }
 
 Result<Scene> parse_scene_file(const std::string& path) {

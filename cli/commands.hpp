@@ -21,6 +21,7 @@ Command add_plan_command(CLI::App& app);
 Command add_contain_command(CLI::App& app);
 Command add_separate_command(CLI::App& app);
 Command add_nfp_command(CLI::App& app);
+Command add_batch_command(CLI::App& app);
 /// The one-line description of `serve`, shared by the server and its launcher.
 inline constexpr const char* kServeDescription = "Serve the interactive page and the JSON API over HTTP";
 

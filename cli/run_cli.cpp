@@ -39,7 +39,7 @@ int run(int argc, char** argv, Command (*add_serve)(CLI::App&)) {
   const Command commands[] = {add_sum_command(app), add_decompose_command(app), add_bench_command(app),
                               add_boolean_command(app), add_cspace_command(app), add_plan_command(app),
                               add_contain_command(app), add_separate_command(app), add_nfp_command(app),
-                              add_serve(app)};
+                              add_batch_command(app), add_serve(app)};
   if (unknown_command(argc, argv, std::begin(commands), std::end(commands))) return kExitUsage;
   try {
     app.parse(argc, argv);

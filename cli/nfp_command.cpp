@@ -84,7 +84,7 @@ Command add_nfp_command(CLI::App& app) {
       "rotations: multiples of 90 degrees are exact, other angles rational within --tolerance.\n"
       "Identical bytes for any --threads. Example: msum nfp shirts.json --threads 2 -o shirts.nfp.jsonl");
   cmd->add_option("INSTANCE", args->instance, "ESICUP strip-packing instance (JSON)")->required()->type_name("FILE");
-  cmd->add_option("--threads", args->threads, "Worker threads [default: all cores]")->check(CLI::Range(0u, 1024u));
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core) [default: 0]")->check(CLI::Range(0u, 1024u));
   cmd->add_option("--tolerance", args->tolerance, "Largest rotation error allowed for angles that are not multiples of 90, in degrees")
       ->capture_default_str();
   cmd->add_option("--strip-length", args->strip_length,

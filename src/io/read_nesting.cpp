@@ -32,7 +32,7 @@ class NestingReader {
     if (const Node* name = member(root, "name", "Name"); name && name->kind == Node::Kind::String) out.name = name->text;
     const Node* items = member(root, "items", "Items");
     if (!items || items->kind != Node::Kind::Array) return fail("missing $.items: an array of items");
-    if (items->items.empty()) return fail("the instance has no items ($.items is empty)", -1, ErrorCode::EmptyRing);
+    if (items->items.empty()) return fail("the instance has no items ($.items is empty)");
     for (std::size_t i = 0; i < items->items.size(); ++i) {
       auto item = read_item(items->items[i], "$.items[" + std::to_string(i) + "]", static_cast<int>(i));
       if (!item) return item.error();
@@ -102,7 +102,10 @@ class NestingReader {
     const Node* shape = member(n, "shape", "Shape");
     if (!shape || shape->kind != Node::Kind::Object) return fail("missing " + path + ".shape", index);
     const Node* type = member(*shape, "type", "Type");
-    if (type && type->kind == Node::Kind::String && type->text != "simple_polygon") {
+    if (!type || type->kind != Node::Kind::String) {
+      return fail("missing " + path + ".shape.type (\"simple_polygon\")", index);
+    }
+    if (type->text != "simple_polygon") {
       return fail(path + ".shape is a '" + type->text + "'; msum reads simple_polygon shapes", index, ErrorCode::Unsupported);
     }
     const Node* data = member(*shape, "data", "Data");

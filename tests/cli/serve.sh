@@ -159,6 +159,83 @@ for op in union intersection difference xor; do
   cmp -s "$TMP/cli.json" "$TMP/answer" || fail "boolean $op: not the CLI's bytes: $(diff "$TMP/cli.json" "$TMP/answer" | head)"
 done
 
+# ---- the applications: the verbs' --format json (timings aside) ----
+S=$DATA/scenes
+for scene in gate_exact_fit gate_too_narrow pocket_exact_goal; do
+  request "$TMP/req.json" "$S/$scene.json" -- '{"shortest": true}'
+  post "${U}api/plan" "$TMP/req.json"
+  expect_status 200 "plan $scene --shortest"
+  "$MSUM" plan "$S/$scene.json" --shortest >"$TMP/cli.json"
+  same_json_but_times "$TMP/cli.json" "plan $scene --shortest"
+done
+request "$TMP/req.json" "$S/gate_wide.json" -- '{"method": "decomposition", "goal": "6,1/2"}'
+post "${U}api/plan" "$TMP/req.json"
+expect_status 200 "plan with a goal option"
+"$MSUM" plan "$S/gate_wide.json" --method decomposition --goal 6,1/2 >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "plan with a goal option"
+request "$TMP/req.json" "$S/gate_exact_fit.json" -- '{}'
+post "${U}api/cspace" "$TMP/req.json"
+expect_status 200 "cspace"
+"$MSUM" cspace "$S/gate_exact_fit.json" --format json >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "cspace"
+# a plain scene: the robot's input, then the obstacles'
+printf 'POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0))\n' >"$TMP/robot.wkt"
+request "$TMP/req.json" "$TMP/robot.wkt" "$TMP/a.dat" "$TMP/b.dat" -- '{"start": "-3,0", "goal": "9,9"}'
+post "${U}api/plan" "$TMP/req.json"
+expect_status 200 "plan of a plain scene"
+"$MSUM" plan --robot "$TMP/robot.wkt" --obstacle "$TMP/a.dat" "$TMP/b.dat" --start -3,0 --goal 9,9 >"$TMP/cli.json"
+same_json_but_times "$TMP/cli.json" "plan of a plain scene"
+request "$TMP/req.json" "$TMP/robot.wkt" "$TMP/a.dat" -- '{}'
+post "${U}api/plan" "$TMP/req.json"
+expect_status 422 "plain scene without start and goal"
+grep -q '"exit_code":2' "$TMP/answer" || fail "missing placements are a usage error: $(cat "$TMP/answer")"
+request "$TMP/req.json" "$S/gate_exact_fit.json" -- '{"start": "0,1/2"}'
+post "${U}api/plan" "$TMP/req.json"
+expect_status 422 "plan from a blocked start"
+grep -q '"exit_code":3,"code":"blocked"' "$TMP/answer" || fail "blocked start: the CLI's status 3: $(cat "$TMP/answer")"
+grep -q 'overlaps obstacle 5' "$TMP/answer" || fail "blocked start names the obstacle: $(cat "$TMP/answer")"
+square room.dat 0 0 10
+square box.dat 0 0 3
+for flags in "" "--one"; do
+  options='{}'
+  [ -n "$flags" ] && options='{"one": true}'
+  request "$TMP/req.json" "$TMP/room.dat" "$TMP/box.dat" -- "$options"
+  post "${U}api/contain" "$TMP/req.json"
+  expect_status 200 "contain $flags"
+  "$MSUM" contain "$TMP/room.dat" "$TMP/box.dat" $flags --format json >"$TMP/cli.json"
+  cmp -s "$TMP/cli.json" "$TMP/answer" || fail "contain $flags: not the CLI's bytes: $(diff "$TMP/cli.json" "$TMP/answer" | head)"
+done
+for direction in "" "1,2"; do
+  options='{}'
+  [ -n "$direction" ] && options="{\"direction\": \"$direction\"}"
+  request "$TMP/req.json" "$TMP/a.dat" "$TMP/b.dat" -- "$options"
+  post "${U}api/separate" "$TMP/req.json"
+  expect_status 200 "separate $direction"
+  "$MSUM" separate "$TMP/a.dat" "$TMP/b.dat" ${direction:+--direction $direction} >"$TMP/cli.json"
+  cmp -s "$TMP/cli.json" "$TMP/answer" || fail "separate $direction: not the CLI's bytes: $(diff "$TMP/cli.json" "$TMP/answer" | head)"
+done
+request "$TMP/req.json" "$TMP/a.dat" "$TMP/b.dat" -- '{"direction": "0,0"}'
+post "${U}api/separate" "$TMP/req.json"
+expect_status 422 "separate along 0,0"
+# nfp: the JSON lines as {"instance": header, "nfps": [...], "ifps": [...]}, the same lines
+request "$TMP/req.json" "$DATA/esicup/shirts.json" -- '{"threads": 2}'
+post "${U}api/nfp" "$TMP/req.json"
+expect_status 200 "nfp shirts"
+"$MSUM" nfp "$DATA/esicup/shirts.json" >"$TMP/cli.jsonl"
+python3 - "$TMP/cli.jsonl" "$TMP/answer" <<'PY' || fail "nfp: the API's object is not the CLI's lines"
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+answer = json.load(open(sys.argv[2]))
+assert [answer["instance"]] + answer["nfps"] + answer["ifps"] == lines, "different"
+assert len(answer["nfps"]) > 0 and len(answer["ifps"]) > 0
+PY
+request "$TMP/req.json" "$DATA/esicup/shirts.json" -- '{"tolerance": 0}'
+post "${U}api/nfp" "$TMP/req.json"
+expect_status 422 "nfp with tolerance 0"
+status=$(curl -s -o "$TMP/answer" -w '%{http_code}' -X POST --data-binary '{}' "${U}api/frobnicate")
+expect_status 404 "POST /api/frobnicate"
+grep -q '"error":"no route POST /api/frobnicate"' "$TMP/answer" || fail "404 names the route: $(cat "$TMP/answer")"
+
 # ---- 400: not a request the API reads ----
 printf '{"inputs": [' >"$TMP/bad.json"
 post "${U}api/sum" "$TMP/bad.json"

@@ -213,9 +213,9 @@ expect_err 'no allowed orientation at \$\.items\[1\]' "empty orientations messag
 item circle.json '[0]' circle '[[0, 0], [2, 0], [0, 2]]'
 run nfp "$TMP/circle.json"; expect_rc 2 "a shape that is not a simple_polygon (unsupported)"
 expect_err "circle.json: polygon 1: \\\$\.items\[1\]\.shape is a 'circle'; msum reads simple_polygon shapes" "shape type named"
-printf '{"name": "t", "items": [{"id": "a", "demand": 1, "allowed_orientations": [0], "shape": {"data": [[0, 0], [2, 0], [0, 2]]}}]}' >"$TMP/notype.json"
-run nfp "$TMP/notype.json"; expect_rc 3 "a shape without a type"
-expect_err 'notype.json: polygon 0: missing \$\.items\[0\]\.shape\.type' "missing shape type named"
+printf '{"name": "t", "items": [{"id": "a", "demand": 1, "allowed_orientations": [0], "shape": {"data": [[0, 0], [2, 0], [0, 2]]}}]}' >"$TMP/nfp-shape-without-type.json"
+run nfp "$TMP/nfp-shape-without-type.json"; expect_rc 3 "a shape without a type"
+expect_err 'nfp-shape-without-type.json: polygon 0: missing \$\.items\[0\]\.shape\.type' "missing shape type named"
 printf '{"name": "none", "items": [], "strip_height": 3}' >"$TMP/empty.json"
 run nfp "$TMP/empty.json"; expect_rc 3 "no items"
 expect_err "empty.json: the instance has no items" "no items message"

@@ -130,8 +130,12 @@ std::optional<Error> run_jobs(std::vector<Job>& jobs, const NfpOptions& options)
         if (!thrown) thrown = std::current_exception();
         stop = true;
       }
-      ++done;
-      finished.notify_all();
+      // Only the last job, or a stop, wakes the caller (it also wakes every 200 ms for progress):
+      // a wake-up per job costs more than a small sum.
+      if (++done == jobs.size() || stop) {
+        const std::lock_guard lock(mutex);
+        finished.notify_all();
+      }
     }
   };
   std::vector<std::thread> pool;

@@ -54,6 +54,10 @@ bool is_vertex_only(DecompositionMethod method);
 struct DecompositionOptions {
   DecompositionMethod method = DecompositionMethod::AngleBisector;
   Point direction{0, 1};  ///< slab direction (any non-zero integer vector); vertical by default
+  /// false: the pieces only, for callers that sum them: no check of the pieces against the input,
+  /// and of the metrics only `pieces` and `chords` (the Steiner count and the graph metrics cost
+  /// more than a small polygon's decomposition).
+  bool metrics = true;
   /// Limits for this call (budget.hpp; null: the thread's active one, if any); a limit reached
   /// throws LimitExceeded.
   Budget* budget = nullptr;

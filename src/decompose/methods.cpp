@@ -167,6 +167,11 @@ Result<Decomposition> decompose(const PolygonWithHoles& polygon, const Decomposi
   Decomposition result;
   if (convex) {
     result = decompose_detail::convex_shortcut_decomposition(polygon);  // the polygon itself
+  } else if (!options.metrics) {
+    MethodOutput out = decompose_detail::run_method(polygon, options);
+    result.pieces = std::move(out.pieces);
+    result.metrics.pieces = result.pieces.size();
+    result.metrics.chords = out.chords;
   } else {
     MethodOutput out = decompose_detail::run_method(polygon, options);
     result = decompose_detail::finish_decomposition(polygon, std::move(out.pieces), out.chords);

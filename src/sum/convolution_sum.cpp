@@ -66,10 +66,13 @@ ConvolutionMap convolution_map(const PolygonSet& p, const PolygonSet& q, const s
 TightSet tight_of(const ConvolutionMap& cm, const PolygonSet& p, const PolygonSet& q,
                   const std::vector<ConvexPiece>* sums, bool full) {
   if (sums) return tight_set_of_map(cm.map, cm.in, *sums, /*both_ways_only=*/!full);
-  DecompositionOptions pieces;
-  pieces.method = DecompositionMethod::HertelMehlhorn;
-  const Decomposition dp = decompose(p, pieces).take(), dq = decompose(q, pieces).take();
-  return tight_set_of_map(cm.map, cm.in, dp.pieces, dq.pieces, /*both_ways_only=*/!full);
+  auto pieces = [&] {
+    DecompositionOptions hm;
+    hm.method = DecompositionMethod::HertelMehlhorn;
+    hm.metrics = false;
+    return std::pair{decompose(p, hm).take().pieces, decompose(q, hm).take().pieces};
+  };
+  return tight_set_of_map(cm.map, cm.in, pieces, /*both_ways_only=*/!full);
 }
 
 }  // namespace

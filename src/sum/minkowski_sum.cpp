@@ -88,6 +88,7 @@ Result<SumResult> minkowski_sum(const PolygonSet& p, const PolygonSet& q, const 
   const PolygonSet& q_filled = q_fill ? *q_fill : q;
   // `auto` chooses the method, and for a decomposition the decompositions, per pair.
   SumOptions run = options;
+  run.decomposition_p.metrics = run.decomposition_q.metrics = false;  // the sum needs the pieces only
   std::optional<detail::AutoChoice> choice;
   double ms_choice = 0;  // generating the reduced convolution and estimating its crossings
   if (options.method == SumMethod::Auto) {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "msum/arrangement.hpp"
@@ -38,8 +39,10 @@ TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum,
                           bool both_ways_only);
 /// The same, with int P + Q given by convex decompositions of the unfilled inputs, whose pair
 /// sums are made only near the points tested (for the reduced convolution, which makes no sums).
-TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& pieces_p,
-                          const std::vector<ConvexPiece>& pieces_q, bool both_ways_only);
+/// `pieces` gives the two decompositions; it is called only when the map has candidates.
+TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum,
+                          const std::function<std::pair<std::vector<ConvexPiece>, std::vector<ConvexPiece>>()>& pieces,
+                          bool both_ways_only);
 
 /// The tight set of the arrangement of `sums`, convex sums whose union is P + Q, when their
 /// interiors do not make up int(P) + Q (an operand without interior): in_c(z) decides whether z

@@ -150,6 +150,7 @@ Pieces pieces_for_sweep(RatPolygonSet u, const PointOrSegment& q, bool force_rat
       if (ok) {
         DecompositionOptions hm;
         hm.method = DecompositionMethod::HertelMehlhorn;
+        hm.metrics = false;
         Result<Decomposition> pieces = decompose(PolygonSet(std::move(grid_polygons)), hm);
         if (pieces) {
           out.pieces = std::move(pieces.value().pieces);

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 
 #include "msum/arrangement.hpp"
@@ -255,10 +256,12 @@ TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum,
   return tight_of_map(map, candidates_of(map, in_sum, both_ways_only), [&](const RatPoint& z) { return grid.inside_some_piece(z); });
 }
 
-TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum, const std::vector<ConvexPiece>& pieces_p,
-                          const std::vector<ConvexPiece>& pieces_q, bool both_ways_only) {
+TightSet tight_set_of_map(const PlanarMap& map, const std::vector<char>& in_sum,
+                          const std::function<std::pair<std::vector<ConvexPiece>, std::vector<ConvexPiece>>()>& pieces,
+                          bool both_ways_only) {
   Candidates c = candidates_of(map, in_sum, both_ways_only);
-  if (c.count == 0) return {};
+  if (c.count == 0) return {};  // no decomposition needed
+  const auto [pieces_p, pieces_q] = pieces();
   PairSums sums(pieces_p, pieces_q);
   return tight_of_map(map, std::move(c), [&](const RatPoint& z) { return sums.inside_some_sum(z); });
 }

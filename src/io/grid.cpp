@@ -497,13 +497,28 @@ Result<InputMapping> map_inputs(const std::vector<const ParsedInput*>& inputs, c
   return out;
 }
 
+namespace {
+
+// (v + offset) / scale; without a scale or an offset (integer inputs at their origin, the common
+// case) nothing is computed at all.
+void to_input_units(RatPoint& v, const RatPoint& offset, bool has_offset, int scale_exponent, const mpz_class& scale) {
+  if (has_offset) v = v + offset;
+  if (scale_exponent != 0) v = RatPoint(mpq_class(v.x() / scale), mpq_class(v.y() / scale));
+}
+
+}  // namespace
+
 RatPoint UnitMap::operator()(const RatPoint& v) const {
-  const mpz_class scale = power_of_ten(scale_exponent);
-  return RatPoint(mpq_class((v.x() + offset.x()) / scale), mpq_class((v.y() + offset.y()) / scale));
+  RatPoint out = v;
+  to_input_units(out, offset, offset != RatPoint(), scale_exponent, power_of_ten(scale_exponent));
+  return out;
 }
 
 RatRing UnitMap::operator()(RatRing ring) const {
-  for (RatPoint& v : ring) v = (*this)(v);
+  const bool has_offset = offset != RatPoint();
+  if (!has_offset && scale_exponent == 0) return ring;
+  const mpz_class scale = power_of_ten(scale_exponent);
+  for (RatPoint& v : ring) to_input_units(v, offset, has_offset, scale_exponent, scale);
   return ring;
 }
 

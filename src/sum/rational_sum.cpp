@@ -35,10 +35,17 @@ void for_each_point(const RatPolygonSet& set, Visit&& visit) {
 // The integer centre of the box of `set` scaled by L, or nullopt when its extent does not fit.
 std::optional<Point> centre_offset(const RatPolygonSet& set, const mpz_class& scale) {
   std::optional<mpz_class> lo[2], hi[2];
+  const bool unit = scale == 1;  // integer operands: small points are read without a rational
+  mpz_class g;
   for_each_point(set, [&](const RatPoint& v) {
-    const mpq_class c[2] = {v.x(), v.y()};
     for (int a = 0; a < 2; ++a) {
-      mpz_class g = c[a].get_num() * (scale / c[a].get_den());
+      if (unit && v.is_small()) {
+        g = static_cast<long>(a == 0 ? v.ix() : v.iy());
+      } else {
+        const mpq_class c = a == 0 ? v.x() : v.y();
+        mpz_divexact(g.get_mpz_t(), scale.get_mpz_t(), c.get_den_mpz_t());
+        g *= c.get_num();
+      }
       if (!lo[a] || g < *lo[a]) lo[a] = g;
       if (!hi[a] || g > *hi[a]) hi[a] = g;
     }
@@ -59,12 +66,23 @@ std::optional<Point> centre_offset(const RatPolygonSet& set, const mpz_class& sc
 
 Result<PolygonSet> to_grid(const RatPolygonSet& set, const mpz_class& scale, const Point& offset) {
   std::vector<PolygonWithHoles> polygons;
+  // centre_offset checked that every translated coordinate fits: small points of integer
+  // operands are read as machine integers directly.
+  const bool unit = scale == 1;
+  mpz_class x, y;
   auto grid_ring = [&](const RatRing& ring) {
     Ring out;
     out.reserve(ring.size());
     for (const RatPoint& v : ring) {
-      mpz_class x = v.x().get_num() * (scale / v.x().get_den()) - offset.x;
-      mpz_class y = v.y().get_num() * (scale / v.y().get_den()) - offset.y;
+      if (unit && v.is_small()) {
+        out.push_back({v.ix() - offset.x, v.iy() - offset.y});
+        continue;
+      }
+      const mpq_class vx = v.x(), vy = v.y();
+      mpz_divexact(x.get_mpz_t(), scale.get_mpz_t(), vx.get_den_mpz_t());
+      mpz_divexact(y.get_mpz_t(), scale.get_mpz_t(), vy.get_den_mpz_t());
+      x = x * vx.get_num() - offset.x;
+      y = y * vy.get_num() - offset.y;
       out.push_back({x.get_si(), y.get_si()});
     }
     return out;
@@ -95,8 +113,13 @@ std::optional<GridFit> fit_grid(const RatPolygonSet& p, const RatPolygonSet& q) 
   return fit;
 }
 
-// Grid point v back to input units: (v + offset) / scale.
+// Grid point v back to input units: (v + offset) / scale (integer points of integer operands
+// without a rational in between).
 RatPoint back(const RatPoint& v, const Point& offset, const mpz_class& scale) {
+  if (scale == 1) {
+    if (v.is_small()) return RatPoint(Point{v.ix() + offset.x, v.iy() + offset.y});
+    return RatPoint(mpq_class(v.x() + offset.x), mpq_class(v.y() + offset.y));
+  }
   return RatPoint(mpq_class((v.x() + offset.x) / scale), mpq_class((v.y() + offset.y) / scale));
 }
 

@@ -145,7 +145,8 @@ ApiResponse nfp_request(const json& request) {
   o.finish();
   if (!sum) return error_response(sum.error());
   if (threads && *threads < 0) return error_response(usage_error("option \"threads\" must not be negative"));
-  if (!(tolerance > 0)) return error_response(usage_error("option \"tolerance\" must be positive (degrees)"));
+  if (!(tolerance >= kMinRotationTolerance))
+    return error_response(usage_error("option \"tolerance\" must be at least 1e-12 (degrees; rotations are found in doubles)"));
   auto instance = parse_nesting_text(texts[0].text, texts[0].name);
   if (!instance) return error_response(instance.error());
   NfpOptions options;

@@ -69,8 +69,8 @@ int run_boolean(const BooleanArgs& args) {
     std::cerr << "msum boolean " << args.a << " " << args.b << " --op " << to_string(*op) << '\n'
               << "  result: " << polygons.size() << (polygons.size() == 1 ? " polygon, " : " polygons, ")
               << r.stats.output_vertices << " vertices, " << r.stats.holes << (r.stats.holes == 1 ? " hole" : " holes")
-              << "; degenerate parts: " << degenerate.segments.size() << " segments, " << degenerate.points.size()
-              << " points\n"
+              << "; degenerate parts: " << counted(degenerate.segments.size(), "segment", "segments") << ", "
+              << counted(degenerate.points.size(), "point", "points") << "\n"
               << "  arrangement: " << r.stats.arrangement_vertices << " vertices, " << r.stats.arrangement_edges
               << " edges, " << r.stats.arrangement_faces << " faces; " << ms << " ms\n";
   }

@@ -52,6 +52,9 @@ int run_contain(const ContainArgs& args) {
   if (!options) return report(options.error());
   auto format = choose_format(args.format, args.output, args.one ? Format::Json : Format::Dat);
   if (!format) return report(format.error());
+  if (args.one && format.value() != Format::Json && format.value() != Format::Svg) {
+    return report(kExitUsage, "msum contain --one writes json or svg, not " + std::string(to_string(format.value())));
+  }
   auto p = load_exact_polygons(args.p);
   if (!p) return report(p.error());
   auto q = load_exact_polygons(args.q);
@@ -71,8 +74,8 @@ int run_contain(const ContainArgs& args) {
   if (summary) {
     std::cerr << "msum contain " << args.p << " " << args.q << '\n'
               << "  inner-fit region: " << c.region.size() << (c.region.size() == 1 ? " polygon" : " polygons")
-              << "; exact fits: " << c.degenerate.segments.size() << " segments, " << c.degenerate.points.size()
-              << " points; " << ms << " ms\n";
+              << "; exact fits: " << counted(c.degenerate.segments.size(), "segment", "segments") << ", "
+              << counted(c.degenerate.points.size(), "point", "points") << "; " << ms << " ms\n";
   }
   return kExitOk;
 }

@@ -69,8 +69,8 @@ int run_cspace(const CspaceArgs& args) {
               << "  obstacles: " << scene.value().obstacles.size() << " (united: " << c.obstacles.size()
               << (c.obstacles.size() == 1 ? " polygon)" : " polygons)") << "\n  C-obstacles: " << c.forbidden.size()
               << (c.forbidden.size() == 1 ? " polygon" : " polygons") << ", " << c.stats.output_vertices << " vertices, "
-              << c.stats.holes << (c.stats.holes == 1 ? " hole" : " holes") << "; tight set: " << c.tight.segments.size()
-              << " segments, " << c.tight.points.size() << " points; " << ms << " ms\n";
+              << counted(c.stats.holes, "hole", "holes") << "; tight set: " << counted(c.tight.segments.size(), "segment", "segments")
+              << ", " << counted(c.tight.points.size(), "point", "points") << "; " << ms << " ms\n";
   }
   return kExitOk;
 }

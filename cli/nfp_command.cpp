@@ -30,7 +30,8 @@ struct NfpArgs {
 int run_nfp(const NfpArgs& args) {
   auto sum = to_sum_options(args.method);
   if (!sum) return report(sum.error());
-  if (!(args.tolerance > 0)) return report(kExitUsage, "--tolerance must be positive (degrees)");
+  if (!(args.tolerance >= kMinRotationTolerance))
+    return report(kExitUsage, "--tolerance must be at least 1e-12 (degrees; rotations are found in doubles)");
   auto instance = [&] {
     const Stage reading("reading " + args.instance);
     return parse_nesting_file(args.instance);

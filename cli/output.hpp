@@ -2,6 +2,7 @@
 // Choosing the output format and writing the output to a file or stdout.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "msum/io.hpp"
@@ -16,5 +17,10 @@ Result<Format> choose_format(const std::string& name, const std::string& path, F
 /// Writes `text` to `path`, or to stdout when `path` is empty. Returns kExitOk, or prints
 /// "cannot write PATH" and returns kExitUsage.
 int write_output(const std::string& path, const std::string& text);
+
+/// "1 segment", "3 segments": a count with its noun for the human summaries.
+inline std::string counted(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
 
 }  // namespace msum::cli

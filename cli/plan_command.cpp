@@ -43,7 +43,7 @@ std::string render_svg(const PlanResult& r, const Scene& scene) {
   } else {
     picture.free_region = r.start_component;
     picture.free_degenerate = r.start_component_degenerate;
-    picture.free_region_unbounded = r.start_component.empty() && r.start_component_degenerate.empty();
+    picture.free_region_unbounded = r.start_component_unbounded;
   }
   return write_svg(picture);
 }
@@ -83,8 +83,9 @@ int run_plan(const PlanArgs& args) {
     } else {
       std::cerr << "  unreachable: the goal is not in the start's free-space component\n";
     }
-    std::cerr << "  C-obstacles: " << r.space.forbidden.size() << " polygons, tight set: " << r.space.tight.segments.size()
-              << " segments, " << r.space.tight.points.size() << " points; " << r.stats.ms_cspace << " ms\n"
+    std::cerr << "  C-obstacles: " << counted(r.space.forbidden.size(), "polygon", "polygons")
+              << ", tight set: " << counted(r.space.tight.segments.size(), "segment", "segments") << ", "
+              << counted(r.space.tight.points.size(), "point", "points") << "; " << r.stats.ms_cspace << " ms\n"
               << "  search: " << r.stats.nodes << " nodes, " << r.stats.visibility_tests << " visibility tests; "
               << r.stats.ms_free_space + r.stats.ms_search << " ms\n";
   }

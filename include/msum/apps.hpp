@@ -125,6 +125,7 @@ struct PlanResult {
   /// its degenerate parts), which does not contain the goal.
   RatPolygonSet start_component;
   PointsAndSegments start_component_degenerate;
+  bool start_component_unbounded = false;  ///< it holds the unbounded face (all around the obstacles)
   PlanStats stats;
 };
 

@@ -214,7 +214,7 @@ std::string write_plan_json(const PlanResult& result, const Scene& scene, bool s
 /// {"overlapping": bool, "direction": ["dx","dy"] (when given), "vector": ["x","y"], "length2":
 /// "p/q", "length": double}.
 std::string write_separation_json(const Separation& separation, const RatPoint* direction = nullptr);
-/// JSON lines of msum nfp: a header {"type": "instance", "name", "oriented_items": [{"item",
+/// JSON lines of msum nfp: a header {"type": "instance", "name", "items", "oriented_items": [{"item",
 /// "orientation", "cos", "sin", "exact", "error_degrees", "reference"}], "tolerance_degrees",
 /// "strip_length", "strip_height", "nfps", "sums", "from_cache"}, then per ordered pair {"type":
 /// "nfp", "a": {"item", "orientation"}, "b": {...}, "polygons", "area", "tight"} and per oriented
@@ -250,7 +250,7 @@ struct SvgScene {
   /// reference point, and for an unreachable goal the free-space component of the start.
   std::vector<RatPolygonWithHoles> placements;
   std::vector<RatPoint> path;
-  std::vector<RatPoint> markers;  ///< start and goal, as rings
+  std::vector<RatPoint> markers;  ///< start and goal, drawn as circles
   std::vector<RatPolygonWithHoles> free_region;
   PointsAndSegments free_degenerate;
   bool free_region_unbounded = false;  ///< the component also holds the unbounded face (legend note)

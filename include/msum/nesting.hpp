@@ -42,6 +42,9 @@ struct Rotation {
 /// The rotation for `degrees` whose angle is within `tolerance_degrees` (> 0) of it: a continued
 /// fraction convergent of tan(residue / 2), the first one that is close enough.
 Rotation rational_rotation(const mpq_class& degrees, double tolerance_degrees);
+/// The smallest tolerance the CLI and the API accept: the convergents are computed in doubles, so
+/// an angle cannot be met much closer than about 1e-14 degrees.
+inline constexpr double kMinRotationTolerance = 1e-12;
 /// The ring rotated about the origin, exactly.
 RatRing rotated(const RatRing& ring, const Rotation& rotation);
 
@@ -77,7 +80,8 @@ struct NoFitPolygon {
 };
 
 /// The translations t of B's reference point with B inside the strip: a rectangle, or a segment
-/// or a point where B fits the strip's height exactly (as `tight`), or empty.
+/// or a point where B fits the strip's height or length exactly (as `tight`; with the default
+/// length a lone item of demand 1 fits it exactly), or empty.
 struct InnerFit {
   std::size_t oriented = 0;
   RatPolygonSet polygons;

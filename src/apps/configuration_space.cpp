@@ -19,7 +19,10 @@ Result<ConfigurationSpace> configuration_space(const RatPolygonSet& obstacles, c
   const auto t0 = std::chrono::steady_clock::now();
   BooleanOptions boolean_options;
   boolean_options.budget = options.budget;
-  out.obstacles = boolean_operation(obstacles, {}, BooleanOp::Union, boolean_options).polygons;
+  {
+    const Stage uniting("uniting the obstacles");
+    out.obstacles = boolean_operation(obstacles, {}, BooleanOp::Union, boolean_options).polygons;
+  }
   out.ms_union = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (out.obstacles.empty()) return out;  // no obstacle: everything is free
 

@@ -63,6 +63,7 @@ struct UnionFind {
 }  // namespace
 
 FreeSpace::FreeSpace(const ConfigurationSpace& space) : tight_points_(space.tight.points) {
+  const Stage building("building the free space");
   PlanarMapOptions options;
   options.labels = 2;
   map_ = PlanarMap(free_space_segments(space), options);

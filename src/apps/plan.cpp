@@ -199,10 +199,12 @@ Result<PlanResult> plan_path(const Scene& scene, const PlanOptions& options) {
   if (*from != *to) {
     out.start_component = free.component_region(*from);
     out.start_component_degenerate = free.component_degenerate(*from);
+    out.start_component_unbounded = free.component_unbounded(*from);
     out.stats.ms_search = ms_since(t0);
     return out;
   }
   out.reachable = true;
+  const Stage searching(options.shortest ? "searching for the shortest path" : "searching for a path");
   if (scene.start == scene.goal) {
     out.path = {scene.start};
     out.stats.ms_search = ms_since(t0);

@@ -78,7 +78,7 @@ class SceneReader {
     const Node* c = n.member("__class__");
     if (!c || c->kind != Node::Kind::String) return std::nullopt;  // the class is optional
     if (c->text == wanted) return std::nullopt;
-    return fail(path + " is a " + c->text + "; msum takes only " + wanted +
+    return fail(path + " is of class " + c->text + "; msum takes only " + wanted +
                     (c->text.find("Disc") != std::string::npos ? " (discs have curved boundaries, which exact polygonal sums cannot represent)"
                                                                 : ""),
                 polygon, ErrorCode::Unsupported);

@@ -23,6 +23,8 @@ run contain "$TMP/small.dat" "$TMP/box.dat" --one; expect_rc 0 "contain --one, n
 grep -q '{"fits": false}' "$TMP/out" || fail "no fit: $(cat "$TMP/out")"
 run contain "$TMP/box.dat" "$TMP/inner.dat" --one; expect_rc 0 "contain --one"
 grep -q '{"fits": true, "placement": \["-1","-1"\]}' "$TMP/out" || fail "one placement: $(cat "$TMP/out")"
+run contain "$TMP/box.dat" "$TMP/inner.dat" --one --format wkt; expect_rc 2 "contain --one --format wkt"
+expect_err "--one writes json or svg, not wkt" "contain --one names the formats"
 run separate "$TMP/box.dat" "$TMP/inner.dat"; expect_rc 0 "separate"
 grep -q '"vector": \["-3","0"\]' "$TMP/out" || fail "separate vector: $(cat "$TMP/out")"
 grep -q '"length2": "9"' "$TMP/out" || fail "separate length2"

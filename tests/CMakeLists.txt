@@ -16,7 +16,8 @@ gtest_discover_tests(msum_tests DISCOVERY_TIMEOUT 60)
 # The concurrency tests alone (they are in msum_tests too): what scripts/test.sh builds and runs
 # under ThreadSanitizer, so that the sanitizer build compiles two test files, not all of them.
 add_executable(msum_concurrency_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/sum/concurrency_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/unit/kernel/concurrency_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/unit/kernel/concurrency_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/unit/apps/nfp_concurrency_test.cpp)
 target_include_directories(msum_concurrency_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(msum_concurrency_tests PRIVATE msum msum_testsupport GTest::gtest GTest::gtest_main)
 target_compile_definitions(msum_concurrency_tests PRIVATE MSUM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -58,7 +58,8 @@ struct NfpOptions {
   /// Limits for every worker: each runs under its own Budget with them (a limit reached stops
   /// the batch and is thrown from no_fit_polygons as LimitExceeded). Null: none.
   const Limits* limits = nullptr;
-  /// Called on the calling thread about every 200 ms with (sums done, sums to do).
+  /// Called on the calling thread with (sums done, sums to do): once when the workers have
+  /// started, then about every 200 ms. It may throw: the workers stop and the exception is rethrown.
   std::function<void(std::size_t, std::size_t)> progress;
 };
 

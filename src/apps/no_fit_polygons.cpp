@@ -144,6 +144,7 @@ std::optional<Error> run_jobs(std::vector<Job>& jobs, const NfpOptions& options)
   // then rethrow.
   std::exception_ptr reporting;
   try {
+    if (options.progress) options.progress(0, jobs.size());
     std::unique_lock lock(mutex);
     while (done < jobs.size() && !stop) {
       finished.wait_for(lock, std::chrono::milliseconds(200));

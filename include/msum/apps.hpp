@@ -94,6 +94,9 @@ class FreeSpace {
     double lo_x, lo_y, hi_x, hi_y;
   };
   std::vector<Box> edge_boxes_;  ///< approximate boxes of the edges, widened by their error bound
+  struct Cut;  // where a segment meets an edge (free_space.cpp)
+  static constexpr std::uint32_t kAlongEdge = 0xfffffffeu, kUnknown = 0xffffffffu;
+  std::uint32_t face_leaving(const Cut* cuts, std::size_t count, const RatPoint& to) const;
 };
 
 struct PlanOptions {

@@ -134,37 +134,122 @@ std::optional<std::uint32_t> FreeSpace::component(const RatPoint& z) const {
 
 bool FreeSpace::contains(const RatPoint& z) const { return component(z).has_value(); }
 
+// Where [a, b] meets one map edge: a crossing inside the edge, a map vertex, or an end of a
+// common part (the edge's own ends are vertices, so an overlap's ends are vertices or a and b).
+struct FreeSpace::Cut {
+  RatPoint point;
+  std::uint32_t edge = 0;
+  enum class Kind { Cross, Vertex, Overlap } kind = Kind::Cross;
+  std::uint32_t vertex = 0;  // Kind::Vertex
+};
+
+// The face the open piece of [from, to] leaving cut point `at` enters, decided at `at` itself:
+// across the one edge it crosses there, or between the edges around the vertex it passes
+// (PlanarMap::outgoing, exact angles); kAlongEdge when the piece runs along an edge (in the closed
+// free space) and kUnknown when `at` tells nothing (an overlap's end that is not a vertex).
+std::uint32_t FreeSpace::face_leaving(const Cut* cuts, std::size_t count, const RatPoint& to) const {
+  const auto& half = map_.halfedges();
+  const RatPoint* v = map_.vertices().data();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Cut& c = cuts[k];
+    if (c.kind == Cut::Kind::Cross) {
+      const std::uint32_t h = 2 * c.edge;
+      const Sign side = orientation(v[half[h].origin], v[half[h ^ 1u].origin], to);
+      return side == Sign::Positive ? half[h].face : half[h ^ 1u].face;
+    }
+    if (c.kind == Cut::Kind::Vertex) {
+      const std::vector<std::uint32_t> around = map_.outgoing(c.vertex);
+      const RatPoint& o = v[c.vertex];
+      // The first outgoing halfedge at or after the piece's direction; the piece lies in the face
+      // on the left of the one before it.
+      std::size_t i = 0;
+      while (i < around.size() && compare_angle(o, v[half[around[i] ^ 1u].origin], to) == Sign::Negative) ++i;
+      if (i < around.size() && compare_angle(o, v[half[around[i] ^ 1u].origin], to) == Sign::Zero) return kAlongEdge;
+      return half[around[(i + around.size() - 1) % around.size()]].face;
+    }
+  }
+  return kUnknown;
+}
+
 bool FreeSpace::segment_free(const RatPoint& a, const RatPoint& b) const {
   if (!contains(a) || !contains(b)) return false;
   if (a == b) return true;
-  // Cut [a, b] at every point where it meets an edge; between two cuts it crosses no edge, so
-  // its midpoint's cell (a free or forbidden face, or an edge it runs along) is that of the piece.
+  // Cut [a, b] at every point where it meets an edge; between two cuts it crosses no edge, so one
+  // face (or an edge it runs along) holds the whole open piece: the one it enters at either end,
+  // read off the map there; only a piece with neither end on an edge is located.
   Box query = {INFINITY, INFINITY, -INFINITY, -INFINITY};
   for (const RatPoint* p : {&a, &b}) {
     widen(p->fx(), query.lo_x, query.hi_x);
     widen(p->fy(), query.lo_y, query.hi_y);
   }
-  std::vector<RatPoint> cuts{a, b};
   const auto& half = map_.halfedges();
+  const RatPoint* v = map_.vertices().data();
+  std::vector<Cut> cuts;
+  auto add_point = [&](const RatPoint& p, std::uint32_t e) {
+    const std::uint32_t o = half[2 * e].origin, t = half[2 * e + 1].origin;
+    if (p == v[o] || p == v[t]) {
+      cuts.push_back({p, e, Cut::Kind::Vertex, p == v[o] ? o : t});
+    } else {
+      cuts.push_back({p, e, Cut::Kind::Cross, 0});
+    }
+  };
   for (std::uint32_t e = 0; e < edge_boxes_.size(); ++e) {
     const Box& box = edge_boxes_[e];
     if (box.hi_x < query.lo_x || box.lo_x > query.hi_x || box.hi_y < query.lo_y || box.lo_y > query.hi_y) continue;
     detail::budget_tick();
-    const SegmentIntersection meet =
-        intersect_segments(a, b, map_.vertices()[half[2 * e].origin], map_.vertices()[half[2 * e + 1].origin]);
+    const SegmentIntersection meet = intersect_segments(a, b, v[half[2 * e].origin], v[half[2 * e + 1].origin]);
     if (meet.kind == SegmentMeet::Disjoint) continue;
-    cuts.push_back(meet.first);
-    if (meet.kind == SegmentMeet::Overlap) cuts.push_back(meet.second);
+    if (meet.kind == SegmentMeet::Point) {
+      add_point(meet.first, e);
+      continue;
+    }
+    for (const RatPoint* p : {&meet.first, &meet.second}) {
+      const std::uint32_t o = half[2 * e].origin, t = half[2 * e + 1].origin;
+      if (*p == v[o] || *p == v[t]) {
+        cuts.push_back({*p, e, Cut::Kind::Vertex, *p == v[o] ? o : t});
+      } else {
+        cuts.push_back({*p, e, Cut::Kind::Overlap, 0});
+      }
+    }
   }
-  std::sort(cuts.begin(), cuts.end(), RatPointLess{});
-  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  std::vector<RatPoint> middles;
-  middles.reserve(cuts.size() - 1);
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) middles.push_back(midpoint(cuts[i], cuts[i + 1]));
-  const std::vector<MapLocation> where = middles.size() == 1 ? std::vector<MapLocation>{map_.locate(middles[0])}
-                                                             : map_.locate(middles);
+  std::sort(cuts.begin(), cuts.end(), [](const Cut& x, const Cut& y) { return RatPointLess{}(x.point, y.point); });
+  // The distinct points along [a, b] (sorted lexicographically, as a and b are), each with its cuts.
+  struct Stop {
+    RatPoint point;
+    std::size_t first = 0, count = 0;  // into cuts
+  };
+  std::vector<Stop> stops;
+  const bool forward = RatPointLess{}(a, b);
+  const RatPoint& lo = forward ? a : b;
+  const RatPoint& hi = forward ? b : a;
+  if (cuts.empty() || !(cuts.front().point == lo)) stops.push_back({lo, 0, 0});
+  for (std::size_t i = 0; i < cuts.size();) {
+    std::size_t j = i;
+    while (j < cuts.size() && cuts[j].point == cuts[i].point) ++j;
+    stops.push_back({cuts[i].point, i, j - i});
+    i = j;
+  }
+  if (!(stops.back().point == hi)) stops.push_back({hi, cuts.size(), 0});
+  std::vector<RatPoint> unresolved;
+  for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
+    std::uint32_t face = face_leaving(cuts.data() + stops[i].first, stops[i].count, hi);
+    if (face == kUnknown) face = face_leaving(cuts.data() + stops[i + 1].first, stops[i + 1].count, lo);
+    if (face == kUnknown) {
+      // Both ends inside faces or at the ends of an edge's common part with [a, b]: along that
+      // edge when both ends are on the same one, else located.
+      bool along = false;
+      for (std::size_t x = 0; x < stops[i].count && !along; ++x)
+        for (std::size_t y = 0; y < stops[i + 1].count && !along; ++y)
+          along = cuts[stops[i].first + x].edge == cuts[stops[i + 1].first + y].edge;
+      if (!along) unresolved.push_back(midpoint(stops[i].point, stops[i + 1].point));
+      continue;
+    }
+    if (face != kAlongEdge && !face_free_[face]) return false;
+  }
+  if (unresolved.empty()) return true;
+  const std::vector<MapLocation> where =
+      unresolved.size() == 1 ? std::vector<MapLocation>{map_.locate(unresolved[0])} : map_.locate(unresolved);
   for (const MapLocation& m : where) {
-    // A middle is never a vertex (vertices on [a, b] are cuts); on an edge or in a face.
     if (m.kind == MapLocation::Kind::Face && !face_free_[m.index]) return false;
   }
   return true;

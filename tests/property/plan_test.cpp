@@ -264,7 +264,9 @@ TEST(FreeSpace, MembershipAgreesWithTheSweptChecker) {
       EXPECT_EQ(free.contains(z), !checker.overlaps(z)) << "seed 11, trial " << trial << ", placement " << z.to_string();
     }
     // Segments between random free samples: free exactly when the swept robot overlaps nothing.
-    for (int k = 0; k < 60; ++k) {
+    // Most samples are map vertices and edge midpoints, so segments pass through vertices, run
+    // along edges and end inside them: every way segment_free decides a piece at its ends.
+    for (int k = 0; k < 250; ++k) {
       const RatPoint &a = samples[rng() % samples.size()], &b = samples[rng() % samples.size()];
       EXPECT_EQ(free.segment_free(a, b), !checker.overlaps(a, b))
           << "seed 11, trial " << trial << ", segment " << a.to_string() << " - " << b.to_string();

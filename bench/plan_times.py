@@ -23,7 +23,7 @@ SCENES = os.path.join(ROOT, "tests", "data", "scenes")
 
 
 def maze(rooms, seed):
-    """Walls of a rooms x rooms grid of 10 x 10 rooms, 1 thick, doors 3 wide, some closed."""
+    """Walls of a rooms x rooms grid of 10 x 10 rooms, 1 thick, doors 3 wide, 15% of them closed."""
     rng = random.Random(seed)
     obstacles = []
 
@@ -33,7 +33,7 @@ def maze(rooms, seed):
     size = rooms * 10
     for k in range(rooms + 1):  # horizontal walls at y = 10k, vertical at x = 10k
         for r in range(rooms):
-            closed = k in (0, rooms) or rng.random() < 0.3
+            closed = k in (0, rooms) or rng.random() < 0.15
             for horizontal in (True, False):
                 a, b = 10 * r, 10 * r + 10
                 pieces = [(a, b)] if closed else [(a, a + 4), (a + 7, b)]

@@ -50,14 +50,23 @@ class FreeSpace {
 
   /// z is a free placement: the robot at z overlaps no obstacle's interior. O(E).
   bool contains(const RatPoint& z) const;
-  /// Every point of the closed segment [a, b] is free (a and b included). O(E) plus O(E) per
-  /// piece of [a, b] between the map's edges that it crosses or touches.
+  /// Every point of the closed segment [a, b] is free (a and b included): both ends located
+  /// (O(E) each), then passage_free.
   bool segment_free(const RatPoint& a, const RatPoint& b) const;
+  /// The same for ends already known to be free (the planner's nodes): the edges near [a, b]
+  /// (a uniform grid), each piece between them read off the map where it leaves an edge or a
+  /// vertex; only a piece with neither end on an edge is located (O(E)).
+  bool passage_free(const RatPoint& a, const RatPoint& b) const;
   /// The connected component of the free space that holds z, or nullopt when z is not free.
   /// Components are numbered from 0; an isolated tight point is a component of its own.
   std::optional<std::uint32_t> component(const RatPoint& z) const;
   /// The map's vertices in component c: the corners a shortest path may turn at.
   std::vector<RatPoint> component_vertices(std::uint32_t c) const;
+  /// For each of component_vertices(c), in order: its two neighbours where exactly two edges meet
+  /// there, both of forbidden boundaries (a plain corner), nullopt elsewhere (junctions, tight
+  /// parts). A shortest path bends at a plain corner v coming from u only when the line uv has
+  /// both neighbours on one closed side (it is tangent there).
+  std::vector<std::optional<std::pair<RatPoint, RatPoint>>> component_corners(std::uint32_t c) const;
   /// Component c as polygons (its free faces; empty for the unbounded face) and the parts of it
   /// that bound no area: tight segments and points, and free boundary edges bordering no free face
   /// of c. For pictures of an unreachable goal.
@@ -94,6 +103,16 @@ class FreeSpace {
     double lo_x, lo_y, hi_x, hi_y;
   };
   std::vector<Box> edge_boxes_;  ///< approximate boxes of the edges, widened by their error bound
+  // A uniform grid of about E cells over the edge boxes: cell k holds the edges whose box meets
+  // it, cell_edges_[cell_start_[k] .. cell_start_[k + 1]).
+  double grid_x_ = 0, grid_y_ = 0, cell_w_ = 1, cell_h_ = 1;
+  std::uint32_t grid_n_ = 0;
+  std::vector<std::uint32_t> cell_start_, cell_edges_;
+  void build_grid();
+  std::uint32_t column(double x) const;
+  std::uint32_t row(double y) const;
+  /// The edges whose boxes may meet the segment [a, b] (a superset; each once).
+  std::vector<std::uint32_t> edges_near(const RatPoint& a, const RatPoint& b) const;
   struct Cut;  // where a segment meets an edge (free_space.cpp)
   static constexpr std::uint32_t kAlongEdge = 0xfffffffeu, kUnknown = 0xffffffffu;
   std::uint32_t face_leaving(const Cut* cuts, std::size_t count, const RatPoint& to) const;
@@ -103,6 +122,9 @@ struct PlanOptions {
   /// The Euclidean shortest path (exact comparison of lengths: sums of square roots); otherwise
   /// any path, found greedily (fewer visibility tests).
   bool shortest = false;
+  /// false: every vertex of the start's component is tried from every node, not only those the
+  /// line reaches tangentially (the same length, more visibility tests; for tests).
+  bool reduced_graph = true;
   SumOptions sum;  ///< for the configuration space
 };
 
@@ -135,9 +157,10 @@ struct PlanResult {
 /// A path for the robot's reference point from scene.start to scene.goal in the closed free space
 /// (contact allowed). The visibility graph of the free space (its map's vertices in the start's
 /// component, the start and the goal) is searched lazily: a node's visible neighbours are found
-/// when it is expanded, each by FreeSpace::segment_free; O(N^2 E) in the worst case for N nodes and
-/// E map edges. The graph holds a shortest path (it bends only at corners of the free space's
-/// boundary, tight segments included), so `shortest` is exact: A* with the straight-line distance to
+/// when it is expanded, each by FreeSpace::passage_free; O(N^2 E) in the worst case for N nodes and
+/// E map edges. Only edges that reach a plain corner tangentially are tried (the reduced
+/// visibility graph; PlanOptions::reduced_graph). The graph holds a shortest path (it bends only
+/// at corners of the free space's boundary, tight segments included), so `shortest` is exact: A* with the straight-line distance to
 /// the goal, every comparison of lengths exact. Errors: ErrorCode::Blocked when the start or the
 /// goal is not free (the message names the obstacle the robot overlaps there), those of
 /// configuration_space otherwise.

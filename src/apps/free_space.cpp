@@ -101,6 +101,7 @@ FreeSpace::FreeSpace(const ConfigurationSpace& space) : tight_points_(space.tigh
       widen(map_.vertices()[x].fy(), box.lo_y, box.hi_y);
     }
   }
+  build_grid();
   if (face_free_[0]) used[v_count + e_count] = 1;  // the unbounded face, even with no edges
   component_.assign(used.size(), kNone);
   std::vector<std::uint32_t> id_of_root(used.size(), kNone);
@@ -110,6 +111,78 @@ FreeSpace::FreeSpace(const ConfigurationSpace& space) : tight_points_(space.tigh
     if (id_of_root[r] == kNone) id_of_root[r] = components_++;
     component_[x] = id_of_root[r];
   }
+}
+
+void FreeSpace::build_grid() {
+  if (edge_boxes_.empty()) return;
+  double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
+  for (const Box& b : edge_boxes_) {
+    lo_x = std::min(lo_x, b.lo_x);
+    lo_y = std::min(lo_y, b.lo_y);
+    hi_x = std::max(hi_x, b.hi_x);
+    hi_y = std::max(hi_y, b.hi_y);
+  }
+  grid_n_ = static_cast<std::uint32_t>(std::clamp(std::sqrt(static_cast<double>(edge_boxes_.size())), 1.0, 1024.0));
+  grid_x_ = lo_x;
+  grid_y_ = lo_y;
+  cell_w_ = std::max((hi_x - lo_x) / grid_n_, 1e-300);
+  cell_h_ = std::max((hi_y - lo_y) / grid_n_, 1e-300);
+  // Two passes: count, then place (compressed rows).
+  auto cells_of = [&](const Box& b, auto&& visit) {
+    const std::uint32_t c0 = column(b.lo_x), c1 = column(b.hi_x), r0 = row(b.lo_y), r1 = row(b.hi_y);
+    for (std::uint32_t r = r0; r <= r1; ++r)
+      for (std::uint32_t c = c0; c <= c1; ++c) visit(r * grid_n_ + c);
+  };
+  cell_start_.assign(static_cast<std::size_t>(grid_n_) * grid_n_ + 1, 0);
+  for (const Box& b : edge_boxes_) cells_of(b, [&](std::uint32_t k) { ++cell_start_[k + 1]; });
+  for (std::size_t k = 1; k < cell_start_.size(); ++k) cell_start_[k] += cell_start_[k - 1];
+  cell_edges_.resize(cell_start_.back());
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::uint32_t e = 0; e < edge_boxes_.size(); ++e) cells_of(edge_boxes_[e], [&](std::uint32_t k) { cell_edges_[fill[k]++] = e; });
+}
+
+std::uint32_t FreeSpace::column(double x) const {
+  const double c = std::floor((x - grid_x_) / cell_w_);
+  return static_cast<std::uint32_t>(std::clamp(c, 0.0, static_cast<double>(grid_n_ - 1)));
+}
+
+std::uint32_t FreeSpace::row(double y) const {
+  const double r = std::floor((y - grid_y_) / cell_h_);
+  return static_cast<std::uint32_t>(std::clamp(r, 0.0, static_cast<double>(grid_n_ - 1)));
+}
+
+std::vector<std::uint32_t> FreeSpace::edges_near(const RatPoint& a, const RatPoint& b) const {
+  std::vector<std::uint32_t> out;
+  if (grid_n_ == 0) return out;
+  std::vector<char> listed(edge_boxes_.size(), 0);
+  // Row by row, the columns the segment's doubles pass through, one column wider on each side
+  // (the doubles are within 2^-51 relative of the exact points, far less than a cell; the edge
+  // boxes are widened likewise): every edge whose box meets the exact segment is listed.
+  const double ax = a.fx(), ay = a.fy(), bx = b.fx(), by = b.fy();
+  const std::uint32_t r0 = row(std::min(ay, by)), r1 = row(std::max(ay, by));
+  for (std::uint32_t r = r0; r <= r1; ++r) {
+    double x_lo = std::min(ax, bx), x_hi = std::max(ax, bx);
+    if (ay != by && r0 != r1) {
+      const double y_lo = std::max(std::min(ay, by), grid_y_ + r * cell_h_);
+      const double y_hi = std::min(std::max(ay, by), grid_y_ + (r + 1) * cell_h_);
+      const double xa = ax + (bx - ax) * ((y_lo - ay) / (by - ay)), xb = ax + (bx - ax) * ((y_hi - ay) / (by - ay));
+      x_lo = std::max(x_lo, std::min(xa, xb));
+      x_hi = std::min(x_hi, std::max(xa, xb));
+    }
+    const std::uint32_t c0 = column(x_lo) == 0 ? 0 : column(x_lo) - 1;
+    const std::uint32_t c1 = std::min(column(x_hi) + 1, grid_n_ - 1);
+    for (std::uint32_t c = c0; c <= c1; ++c) {
+      const std::uint32_t k = r * grid_n_ + c;
+      for (std::uint32_t i = cell_start_[k]; i < cell_start_[k + 1]; ++i) {
+        const std::uint32_t e = cell_edges_[i];
+        if (!listed[e]) {
+          listed[e] = 1;
+          out.push_back(e);
+        }
+      }
+    }
+  }
+  return out;
 }
 
 std::uint32_t FreeSpace::face_component(std::uint32_t face) const {
@@ -172,7 +245,10 @@ std::uint32_t FreeSpace::face_leaving(const Cut* cuts, std::size_t count, const 
 }
 
 bool FreeSpace::segment_free(const RatPoint& a, const RatPoint& b) const {
-  if (!contains(a) || !contains(b)) return false;
+  return contains(a) && contains(b) && passage_free(a, b);
+}
+
+bool FreeSpace::passage_free(const RatPoint& a, const RatPoint& b) const {
   if (a == b) return true;
   // Cut [a, b] at every point where it meets an edge; between two cuts it crosses no edge, so one
   // face (or an edge it runs along) holds the whole open piece: the one it enters at either end,
@@ -193,7 +269,7 @@ bool FreeSpace::segment_free(const RatPoint& a, const RatPoint& b) const {
       cuts.push_back({p, e, Cut::Kind::Cross, 0});
     }
   };
-  for (std::uint32_t e = 0; e < edge_boxes_.size(); ++e) {
+  for (const std::uint32_t e : edges_near(a, b)) {
     const Box& box = edge_boxes_[e];
     if (box.hi_x < query.lo_x || box.lo_x > query.hi_x || box.hi_y < query.lo_y || box.lo_y > query.hi_y) continue;
     detail::budget_tick();
@@ -261,6 +337,24 @@ std::vector<RatPoint> FreeSpace::component_vertices(std::uint32_t c) const {
     if (component_[v] == c) out.push_back(map_.vertices()[v]);
   }
   if (c >= components_ && c - components_ < tight_points_.size()) out.push_back(tight_points_[c - components_]);
+  return out;
+}
+
+std::vector<std::optional<std::pair<RatPoint, RatPoint>>> FreeSpace::component_corners(std::uint32_t c) const {
+  std::vector<std::optional<std::pair<RatPoint, RatPoint>>> out;
+  const auto& half = map_.halfedges();
+  for (std::uint32_t v = 0; v < map_.vertices().size(); ++v) {
+    if (component_[v] != c) continue;
+    const std::vector<std::uint32_t> around = map_.outgoing(v);
+    bool plain = around.size() == 2;
+    for (std::uint32_t h : around) plain = plain && map_.forward(h / 2, 1) == 0 && map_.backward(h / 2, 1) == 0;
+    if (plain) {
+      out.emplace_back(std::pair{map_.vertices()[half[around[0] ^ 1u].origin], map_.vertices()[half[around[1] ^ 1u].origin]});
+    } else {
+      out.emplace_back(std::nullopt);
+    }
+  }
+  if (c >= components_ && c - components_ < tight_points_.size()) out.emplace_back(std::nullopt);
   return out;
 }
 

@@ -6,7 +6,7 @@
 // domain's boundary: here the vertices of the free-space map (forbidden-polygon corners, the ends
 // and crossings of tight segments). So the visibility graph over those vertices, the start and
 // the goal contains a shortest path, and any path when one exists. Edges are found lazily: a
-// node's neighbours are tested (FreeSpace::segment_free) only when the search expands it.
+// node's neighbours are tested (FreeSpace::passage_free) only when the search expands it.
 // Without --shortest the search is greedy best-first by the straight-line distance to the goal;
 // with it, A* with the same admissible, consistent heuristic, every comparison of path lengths
 // (sums of square roots of rationals) exact: a certified double filter, then sign_of_root_sum.
@@ -69,8 +69,10 @@ Sign compare(const Length& a, const Length& b) {
 
 class Search {
  public:
-  Search(const FreeSpace& free, std::vector<RatPoint> nodes, PlanStats& stats)
-      : free_(free), nodes_(std::move(nodes)), stats_(stats), parent_(nodes_.size(), kNoNode) {
+  Search(const FreeSpace& free, std::vector<RatPoint> nodes, std::vector<std::optional<std::pair<RatPoint, RatPoint>>> corners,
+         bool reduced, PlanStats& stats)
+      : free_(free), nodes_(std::move(nodes)), corners_(std::move(corners)), reduced_(reduced), stats_(stats),
+        parent_(nodes_.size(), kNoNode) {
     to_goal_.reserve(nodes_.size());
     for (const RatPoint& v : nodes_) to_goal_.push_back(segment_length(v, nodes_[kGoal]));
   }
@@ -145,14 +147,28 @@ class Search {
 
  private:
   static constexpr std::uint32_t kNoNode = UINT32_MAX;
+  // u -> v can be an edge of a shortest path: v is the start or goal, not a plain corner, or a
+  // corner with the line uv tangent there (neither neighbour strictly on each side); a path that
+  // bends at a corner the line cuts through can be shortened there (the reduced visibility graph,
+  // which holds a shortest path and so joins the start and the goal whenever the full one does).
+  bool may_turn_at(std::uint32_t u, std::uint32_t v) const {
+    if (!reduced_ || !corners_[v]) return true;
+    const Sign p = orientation(nodes_[u], nodes_[v], corners_[v]->first);
+    const Sign q = orientation(nodes_[u], nodes_[v], corners_[v]->second);
+    return !((p == Sign::Positive && q == Sign::Negative) || (p == Sign::Negative && q == Sign::Positive));
+  }
+
   bool visible(std::uint32_t u, std::uint32_t v) {
+    if (!may_turn_at(u, v)) return false;
     detail::budget_tick();
     ++stats_.visibility_tests;
-    return free_.segment_free(nodes_[u], nodes_[v]);
+    return free_.passage_free(nodes_[u], nodes_[v]);  // every node is free
   }
 
   const FreeSpace& free_;
   std::vector<RatPoint> nodes_;
+  std::vector<std::optional<std::pair<RatPoint, RatPoint>>> corners_;  // by node
+  bool reduced_;
   PlanStats& stats_;
   std::vector<std::uint32_t> parent_;
   std::vector<Length> to_goal_;
@@ -211,11 +227,18 @@ Result<PlanResult> plan_path(const Scene& scene, const PlanOptions& options) {
     return out;
   }
   std::vector<RatPoint> nodes{scene.start, scene.goal};
-  for (RatPoint& v : free.component_vertices(*from)) {
-    if (v != scene.start && v != scene.goal) nodes.push_back(std::move(v));
+  std::vector<std::optional<std::pair<RatPoint, RatPoint>>> corners(2);  // the start and the goal: none
+  {
+    std::vector<RatPoint> vertices = free.component_vertices(*from);
+    auto vertex_corners = free.component_corners(*from);
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      if (vertices[i] == scene.start || vertices[i] == scene.goal) continue;
+      nodes.push_back(std::move(vertices[i]));
+      corners.push_back(std::move(vertex_corners[i]));
+    }
   }
   out.stats.nodes = nodes.size();
-  Search search(free, std::move(nodes), out.stats);
+  Search search(free, std::move(nodes), std::move(corners), options.reduced_graph, out.stats);
   const bool found = options.shortest ? search.shortest() : search.greedy();
   MSUM_CHECK(found);  // the start and the goal share a component, so the visibility graph joins them
   out.path = search.path();

@@ -197,6 +197,7 @@ RatPoint random_placement(std::mt19937_64& rng) {
 TEST(PlanRandom, PathsPassTheSweptCheckerAndShortestIsShorter) {
   std::mt19937_64 rng(7);
   int reachable = 0, unreachable = 0;
+  std::size_t reduced_tests = 0, full_tests = 0;
   for (int trial = 0; trial < 60; ++trial) {
     Scene s = random_scene(rng);
     s.goal = random_placement(rng);
@@ -238,10 +239,22 @@ TEST(PlanRandom, PathsPassTheSweptCheckerAndShortestIsShorter) {
     expect_valid_path(s, greedy, false, "greedy");
     expect_valid_path(s, shortest, true, "shortest");
     EXPECT_NE(compare_lengths(shortest, greedy), Sign::Positive);
+    // The reduced visibility graph (tangent corners only) keeps a shortest path: the same exact
+    // length as the full graph's, with fewer visibility tests.
+    PlanOptions full;
+    full.shortest = true;
+    full.reduced_graph = false;
+    auto all = plan_path(s, full);
+    ASSERT_TRUE(all.ok());
+    EXPECT_EQ(compare_lengths(shortest, all.value()), Sign::Zero);
+    EXPECT_LE(shortest.stats.visibility_tests, all.value().stats.visibility_tests);
+    reduced_tests += shortest.stats.visibility_tests;
+    full_tests += all.value().stats.visibility_tests;
   }
-  // The family exercises both answers.
+  // The family exercises both answers, and the reduced graph prunes.
   EXPECT_GT(reachable, 10);
   EXPECT_GT(unreachable, 2);
+  EXPECT_LT(reduced_tests, full_tests);
 }
 
 TEST(FreeSpace, MembershipAgreesWithTheSweptChecker) {

@@ -37,13 +37,6 @@ ApiResponse error_response(const Error& e) {
   return {status, body.dump() + "\n"};
 }
 
-Error usage_error(std::string message) {
-  Error e;
-  e.code = ErrorCode::Unsupported;
-  e.message = std::move(message);
-  return e;
-}
-
 OptionReader::OptionReader(const json& request) {
   if (auto it = request.find("options"); it != request.end()) {
     if (!it->is_object()) throw BadRequest{"\"options\" must be an object"};

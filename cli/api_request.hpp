@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "method_options.hpp"
 #include "msum/io.hpp"
@@ -28,8 +29,6 @@ struct BadRequest {
 /// {"error", "exit_code", "code", and "file", "polygon", "ring", "vertex" where known} with the
 /// status of the CLI's exit code: 503 for a limit, 500 for a bug, 422 otherwise.
 ApiResponse error_response(const Error& e);
-/// ErrorCode::Unsupported with `message` (the CLI's usage errors, exit 2).
-Error usage_error(std::string message);
 
 /// The "options" object of a request; every key must be read (finish() refuses the others).
 class OptionReader {

@@ -2,21 +2,11 @@
 // Scene options of the configuration-space and planning commands, the scene they name, and exact polygon files.
 #include "app_inputs.hpp"
 
-#include "msum/io.hpp"
+#include "exit_codes.hpp"
 #include "msum/budget.hpp"
+#include "msum/io.hpp"
 
 namespace msum::cli {
-
-namespace {
-
-Error usage_error(std::string message) {
-  Error e;
-  e.code = ErrorCode::Unsupported;
-  e.message = std::move(message);
-  return e;
-}
-
-}  // namespace
 
 void add_scene_options(CLI::App& command, SceneOptions& options) {
   command.add_option("SCENE", options.scene, "Scene file in the discopygal JSON format (or use --robot and --obstacle)")

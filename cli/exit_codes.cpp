@@ -34,6 +34,13 @@ int exit_code_for(ErrorCode code) {
 
 int report(const Error& error) { return report(exit_code_for(error.code), error.describe()); }
 
+Error usage_error(std::string message) {
+  Error e;
+  e.code = ErrorCode::Unsupported;
+  e.message = std::move(message);
+  return e;
+}
+
 int report(int status, const std::string& message) {
   std::cerr << "msum: " << message << '\n';
   return status;

@@ -22,5 +22,7 @@ int exit_code_for(ErrorCode code);
 int report(const Error& error);
 /// Prints "msum: <message>" on stderr and returns `status`.
 int report(int status, const std::string& message);
+/// ErrorCode::Unsupported with `message`: a usage error of a command (exit 2), as a library error.
+Error usage_error(std::string message);
 
 }  // namespace msum::cli

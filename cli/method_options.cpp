@@ -6,16 +6,11 @@
 #include <optional>
 #include <utility>
 
+#include "exit_codes.hpp"
+
 namespace msum::cli {
 
 namespace {
-
-Error usage_error(std::string message) {
-  Error e;
-  e.code = ErrorCode::Unsupported;
-  e.message = std::move(message);
-  return e;
-}
 
 // Every name of an enum from the library's table: its enumerators are 0, 1, ... and to_string
 // answers "?" past the last.

@@ -3,9 +3,11 @@
 # byte of the output; also inputs that must fail cleanly however deep or large they claim to be (GeoJSON nesting, .dat counts).
 #
 # Not timing-flaky: every limit that must trip is far below the work (--timeout 0.001 while reading a 200,000-vertex file;
-# --timeout 0.3 in a union that takes seconds, --timeout 1 in a planar map of two crossing combs that takes 3 s on
-# the -O2 build, after a reading stage that takes 0.02 s there and 0.3 s under ASan (0.3 s was too close: a loaded ASan
-# run reached it while still reading, regression: limits-stage-under-asan-load); --max-memory 1, below any process; a memory limit 20 MB above
+# --timeout 0.3 in a union that takes seconds and in a min-convex decomposition of 3000 reflex vertices (1.2 s on the
+# -O2 build), --timeout 1 in a planar map of two crossing combs of 1800 teeth (3.2 million crossings, about 4 s on the
+# -O2 build), after a reading stage that takes 0.02 s there and 0.3 s under ASan (0.3 s was too close: a loaded ASan
+# run reached it while still reading, regression: limits-stage-under-asan-load; 900 teeth and 1500 reflex vertices
+# became too few once the map and the decompositions got faster, regression: limits-work-outgrown); --max-memory 1, below any process; a memory limit 20 MB above
 # this machine's own baseline, in a union that grows to hundreds of MB), and every limit that must not trip is far above it.
 source "$(dirname "$0")/common.bash"
 T="$DATA/cgal/test"
@@ -28,10 +30,10 @@ comb_dat() {
     for (j = 0; j < k; j++) if (swap) print ys[k - 1 - j], xs[k - 1 - j]; else print xs[j], ys[j] }' >"$TMP/$1"
 }
 zigzag big.dat 100000
-zigzag teeth.dat 1500
+zigzag teeth.dat 3000
 square sq.dat 0 0 1
-comb_dat combv.dat 900 0
-comb_dat combh.dat 900 1
+comb_dat combv.dat 1800 0
+comb_dat combh.dat 1800 1
 sq="$TMP/sq.dat"
 big="$TMP/big.dat"
 
@@ -63,7 +65,7 @@ run bench "$TMP/combv.dat" "$TMP/combh.dat" --op intersection --timeout 1
 expect_rc 5 "bench --op of two crossing combs"
 expect_err "while timing \(run 1 of 5\): computing A intersection B: building the planar map$" "bench --op: stage"
 run decompose "$TMP/teeth.dat" --method min-convex --timeout 0.3
-expect_rc 5 "decompose min-convex of 1500 reflex vertices"
+expect_rc 5 "decompose min-convex of 3000 reflex vertices"
 expect_err "while decomposing .*teeth\.dat: min-convex decomposition \(polygon 1 of 1\)$" "decompose: stage"
 
 # Memory inside the union: 20 MB above what this process needs anyway (the figure --max-memory 1 reports).

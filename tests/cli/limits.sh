@@ -4,10 +4,10 @@
 #
 # Not timing-flaky: every limit that must trip is far below the work (--timeout 0.001 while reading a 200,000-vertex file;
 # --timeout 0.3 in a union that takes seconds and in a min-convex decomposition of 3000 reflex vertices (1.2 s on the
-# -O2 build), --timeout 1 in a planar map of two crossing combs of 1800 teeth (3.2 million crossings, about 4 s on the
-# -O2 build), after a reading stage that takes 0.02 s there and 0.3 s under ASan (0.3 s was too close: a loaded ASan
-# run reached it while still reading, regression: limits-stage-under-asan-load; 900 teeth and 1500 reflex vertices
-# became too few once the map and the decompositions got faster, regression: limits-work-outgrown); --max-memory 1, below any process; a memory limit 20 MB above
+# -O2 build), --timeout 2 in a planar map of two crossing combs of 900 teeth 1800 long (3.2 million crossings, 4 s on
+# the -O2 build), after a reading stage that takes 0.02 s there and 0.3 s under ASan (0.3 s was too close: a loaded ASan
+# run reached it while still reading, regression: limits-stage-under-asan-load; teeth 1000 long (half of them
+# crossing) and 1500 reflex vertices became too few once the map and the decompositions got faster, regression: limits-work-outgrown); --max-memory 1, below any process; a memory limit 20 MB above
 # this machine's own baseline, in a union that grows to hundreds of MB), and every limit that must not trip is far above it.
 source "$(dirname "$0")/common.bash"
 T="$DATA/cgal/test"
@@ -19,21 +19,21 @@ zigzag() {
     for (i = n; i >= 1; i--) { print 2 * i " 10"; print 2 * i - 1 " 5" }
     print "0 10" }' >"$TMP/$1"
 }
-# comb_dat NAME TEETH SWAP: a comb of TEETH unit-wide teeth 1000 long on a unit-high spine (4 TEETH vertices); with SWAP 1
-# mirrored in the diagonal (x and y swapped, order reversed to stay counter-clockwise). Two such combs cross TEETH^2 times.
+# comb_dat NAME TEETH SWAP: a comb of TEETH unit-wide teeth 2 TEETH long on a unit-high spine (4 TEETH vertices); with SWAP 1
+# mirrored in the diagonal (x and y swapped, order reversed to stay counter-clockwise). Two such combs cross 4 TEETH^2 times.
 comb_dat() {
   awk -v n="$2" -v swap="$3" 'function pt(x, y) { xs[k] = x; ys[k] = y; k++ }
     BEGIN {
-    k = 0; pt(0, 0); pt(2 * n - 1, 0)
-    for (i = n - 1; i >= 0; i--) { pt(2 * i + 1, 1000); pt(2 * i, 1000); if (i > 0) { pt(2 * i, 1); pt(2 * i - 1, 1) } }
+    k = 0; len = 2 * n; pt(0, 0); pt(2 * n - 1, 0)
+    for (i = n - 1; i >= 0; i--) { pt(2 * i + 1, len); pt(2 * i, len); if (i > 0) { pt(2 * i, 1); pt(2 * i - 1, 1) } }
     print k
     for (j = 0; j < k; j++) if (swap) print ys[k - 1 - j], xs[k - 1 - j]; else print xs[j], ys[j] }' >"$TMP/$1"
 }
 zigzag big.dat 100000
 zigzag teeth.dat 3000
 square sq.dat 0 0 1
-comb_dat combv.dat 1800 0
-comb_dat combh.dat 1800 1
+comb_dat combv.dat 900 0
+comb_dat combh.dat 900 1
 sq="$TMP/sq.dat"
 big="$TMP/big.dat"
 
@@ -58,10 +58,10 @@ expect_err "time limit of 0.3 s reached .* while computing P \+ Q: taking the un
 run bench "$T/star_100_1.dat" "$T/star_100_2.dat" --union arrangement --repeat 3 --timeout 0.3
 expect_rc 5 "bench in the union"
 expect_err "while timing \(run 1 of 3\): computing P \+ Q: taking the union \(arrangement\)$" "bench: run and stage"
-run boolean "$TMP/combv.dat" "$TMP/combh.dat" --timeout 1
+run boolean "$TMP/combv.dat" "$TMP/combh.dat" --timeout 2
 expect_rc 5 "boolean of two crossing combs"
 expect_err "while computing A union B: building the planar map$" "boolean: stage"
-run bench "$TMP/combv.dat" "$TMP/combh.dat" --op intersection --timeout 1
+run bench "$TMP/combv.dat" "$TMP/combh.dat" --op intersection --timeout 2
 expect_rc 5 "bench --op of two crossing combs"
 expect_err "while timing \(run 1 of 5\): computing A intersection B: building the planar map$" "bench --op: stage"
 run decompose "$TMP/teeth.dat" --method min-convex --timeout 0.3

@@ -145,10 +145,7 @@ std::optional<Limits> limits_for_workers() {
   if (budget == nullptr) return std::nullopt;
   Limits limits = budget->limits();
   limits.progress = nullptr;
-  if (limits.timeout) {
-    const auto spent = std::chrono::nanoseconds(static_cast<std::int64_t>(budget->elapsed_seconds() * 1e9));
-    limits.timeout = *limits.timeout - spent;
-  }
+  limits.started = budget->started();  // the command's deadline, limit and elapsed time
   return limits;
 }
 

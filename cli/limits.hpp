@@ -31,7 +31,8 @@ void add_limit_options(CLI::App& command, LimitOptions& options);
 int run_with_limits(const LimitOptions& options, const std::function<int()>& command);
 
 /// The limits of this thread's active Budget for worker threads (each runs its own Budget): the
-/// time already spent taken off the timeout, no progress callback. None without an active Budget.
+/// same clock start and timeout (one deadline, and a limit reached names the limit given), no
+/// progress callback. None without an active Budget.
 std::optional<Limits> limits_for_workers();
 
 }  // namespace msum::cli

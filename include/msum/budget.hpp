@@ -33,8 +33,11 @@ using MemoryProbe = std::size_t (*)();
 class Budget;
 
 struct Limits {
-  /// Wall time allowed from the Budget's construction; zero or negative: already over.
+  /// Wall time allowed from the Budget's start; zero or negative: already over.
   std::optional<std::chrono::nanoseconds> timeout;
+  /// When the Budget's clock starts; unset: at its construction. Worker threads pass their
+  /// command's start, so that they share its deadline and report its limit and elapsed time.
+  std::optional<std::chrono::steady_clock::time_point> started;
   /// Largest memory figure allowed, in bytes.
   std::optional<std::size_t> max_memory_bytes;
   MemoryProbe memory_probe = &process_resident_bytes;
@@ -86,8 +89,9 @@ class Budget {
   const Limits& limits() const { return limits_; }
   /// Checks both limits now, the memory probe included; throws LimitExceeded.
   void check();
-  /// Seconds since construction.
+  /// Seconds since the clock started (Limits::started, else construction).
   double elapsed_seconds() const;
+  Clock::time_point started() const { return start_; }
   /// The largest memory figure the probe has returned so far (0 before the first probe).
   std::size_t memory_seen() const { return memory_seen_; }
   /// The current Stage chain, outermost first, joined by ": " ("" outside every Stage).

@@ -62,7 +62,7 @@ std::string megabytes(std::size_t bytes) {
 
 }  // namespace
 
-Budget::Budget(const Limits& limits) : limits_(limits), start_(Clock::now()) {
+Budget::Budget(const Limits& limits) : limits_(limits), start_(limits.started.value_or(Clock::now())) {
   if (limits_.timeout) deadline_ = start_ + *limits_.timeout;
   next_progress_ = start_ + limits_.progress_after;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The NFP workers under ThreadSanitizer (msum_concurrency_tests): the same set from 1 and 3
-// threads, a limit reached in a worker and a throwing progress callback both stop every worker.
+// threads, a limit reached in a worker (named as the command's) and a throwing progress callback
+// both stop every worker.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -47,6 +48,26 @@ TEST(NfpConcurrency, ALimitInAWorkerStopsThemAll) {
   options.threads = 3;
   options.limits = &limits;
   EXPECT_THROW((void)no_fit_polygons(instance, options), LimitExceeded);
+}
+
+TEST(NfpConcurrency, WorkersShareTheCommandsDeadlineAndReportItsLimit) {
+  // The command started 10 s ago with a limit of 50 ms: the workers are over at once, and the
+  // message names the limit given and the time since the command's start, not what was left.
+  const NestingInstance instance = shirts();
+  Limits limits;
+  limits.timeout = std::chrono::milliseconds(50);
+  limits.started = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+  NfpOptions options;
+  options.threads = 2;
+  options.limits = &limits;
+  try {
+    (void)no_fit_polygons(instance, options);
+    ADD_FAILURE() << "no limit reached";
+  } catch (const LimitExceeded& e) {
+    const std::string message = e.error().message;
+    EXPECT_NE(message.find("time limit of 0.05 s reached"), std::string::npos) << message;
+    EXPECT_NE(message.find("(10"), std::string::npos) << message;  // "(10 s elapsed)", "(10.0 s ..."
+  }
 }
 
 TEST(NfpConcurrency, AThrowingProgressCallbackStopsTheWorkers) {

@@ -11,6 +11,13 @@
 # this machine's own baseline, in a union that grows to hundreds of MB), and every limit that must not trip is far above it.
 source "$(dirname "$0")/common.bash"
 T="$DATA/cgal/test"
+# Under ASan (scripts/test.sh sets ASAN_OPTIONS for that run) reading and validating the inputs is
+# about ten times slower: the limits that must trip after the reading stage are 5 times longer
+# there (the work grows by about as much), so the reading cannot reach them first (regression:
+# limits-reading-under-asan, a min-convex limit of 0.3 s reached while reading 6003 vertices).
+slow=1
+[ -n "${ASAN_OPTIONS:-}" ] && slow=5
+after_reading() { awk -v t="$1" -v k="$slow" 'BEGIN { print t * k }'; }
 
 # zigzag NAME TEETH: a simple polygon whose top edge zigzags TEETH times (2 TEETH + 3 vertices, TEETH reflex).
 zigzag() {
@@ -58,13 +65,13 @@ expect_err "time limit of 0.3 s reached .* while computing P \+ Q: taking the un
 run bench "$T/star_100_1.dat" "$T/star_100_2.dat" --union arrangement --repeat 3 --timeout 0.3
 expect_rc 5 "bench in the union"
 expect_err "while timing \(run 1 of 3\): computing P \+ Q: taking the union \(arrangement\)$" "bench: run and stage"
-run boolean "$TMP/combv.dat" "$TMP/combh.dat" --timeout 2
+run boolean "$TMP/combv.dat" "$TMP/combh.dat" --timeout "$(after_reading 2)"
 expect_rc 5 "boolean of two crossing combs"
 expect_err "while computing A union B: building the planar map$" "boolean: stage"
-run bench "$TMP/combv.dat" "$TMP/combh.dat" --op intersection --timeout 2
+run bench "$TMP/combv.dat" "$TMP/combh.dat" --op intersection --timeout "$(after_reading 2)"
 expect_rc 5 "bench --op of two crossing combs"
 expect_err "while timing \(run 1 of 5\): computing A intersection B: building the planar map$" "bench --op: stage"
-run decompose "$TMP/teeth.dat" --method min-convex --timeout 0.3
+run decompose "$TMP/teeth.dat" --method min-convex --timeout "$(after_reading 0.3)"
 expect_rc 5 "decompose min-convex of 3000 reflex vertices"
 expect_err "while decomposing .*teeth\.dat: min-convex decomposition \(polygon 1 of 1\)$" "decompose: stage"
 

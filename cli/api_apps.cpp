@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // The API's application routes (cspace, plan, contain, separate, nfp): the inputs as texts, the
 // options as the verbs' flags, and exactly the JSON that the verbs print with --format json.
+#include <sstream>
 #include <string_view>
 #include <vector>
 
 #include "api_request.hpp"
+#include "app_inputs.hpp"
 #include "limits.hpp"
 #include "msum/apps.hpp"
 #include "msum/nesting.hpp"
@@ -145,8 +147,7 @@ ApiResponse nfp_request(const json& request) {
   o.finish();
   if (!sum) return error_response(sum.error());
   if (threads && *threads < 0) return error_response(usage_error("option \"threads\" must not be negative"));
-  if (!(tolerance >= kMinRotationTolerance))
-    return error_response(usage_error("option \"tolerance\" must be at least 1e-12 (degrees; rotations are found in doubles)"));
+  if (auto e = check_rotation_tolerance(tolerance, "option \"tolerance\"")) return error_response(*e);
   auto instance = parse_nesting_text(texts[0].text, texts[0].name);
   if (!instance) return error_response(instance.error());
   NfpOptions options;
@@ -154,10 +155,9 @@ ApiResponse nfp_request(const json& request) {
   options.tolerance_degrees = tolerance;
   options.sum = sum.value();
   if (!strip_length.empty()) {
-    auto p = parse_exact_point(strip_length + ",0", "option \"strip-length\"");
-    if (!p) return error_response(p.error());
-    if (sgn(p.value().x()) <= 0) return error_response(usage_error("option \"strip-length\" must be positive"));
-    options.strip_length = p.value().x();
+    auto length = parse_strip_length(strip_length, "option \"strip-length\"");
+    if (!length) return error_response(length.error());
+    options.strip_length = length.value();
   }
   const std::optional<Limits> worker_limits = limits_for_workers();
   if (worker_limits) options.limits = &*worker_limits;
@@ -166,10 +166,17 @@ ApiResponse nfp_request(const json& request) {
   const NfpSet& s = set.value();
   using ordered = nlohmann::ordered_json;  // the lines' own key order
   ordered out = ordered::object();
-  out["instance"] = ordered::parse(write_nfp_header(s, instance.value(), tolerance));
   ordered nfps = ordered::array(), ifps = ordered::array();
-  for (const NoFitPolygon& nfp : s.nfps) nfps.push_back(ordered::parse(write_nfp_line(s, instance.value(), nfp)));
-  for (const InnerFit& ifp : s.ifps) ifps.push_back(ordered::parse(write_ifp_line(s, instance.value(), ifp)));
+  std::istringstream lines(write_nfp_lines(s, instance.value(), tolerance));
+  for (std::string line; std::getline(lines, line);) {
+    ordered object = ordered::parse(line);
+    const std::string type = object["type"].get<std::string>();
+    if (type == "instance") {
+      out["instance"] = std::move(object);
+    } else {
+      (type == "nfp" ? nfps : ifps).push_back(std::move(object));
+    }
+  }
   out["nfps"] = std::move(nfps);
   out["ifps"] = std::move(ifps);
   return {200, out.dump() + "\n"};

@@ -5,6 +5,7 @@
 #include "exit_codes.hpp"
 #include "msum/budget.hpp"
 #include "msum/io.hpp"
+#include "msum/nesting.hpp"
 
 namespace msum::cli {
 
@@ -24,6 +25,18 @@ Result<RatPolygonSet> load_exact_polygons(const std::string& path) {
   auto parsed = parse_polygon_file(path);
   if (!parsed) return parsed.error();
   return exact_polygons(parsed.value());
+}
+
+std::optional<Error> check_rotation_tolerance(double degrees, const std::string& what) {
+  if (degrees >= kMinRotationTolerance) return std::nullopt;
+  return usage_error(what + " must be at least 1e-12 (degrees; rotations are found in doubles)");
+}
+
+Result<mpq_class> parse_strip_length(const std::string& text, const std::string& what) {
+  auto p = parse_exact_point(text + ",0", what);
+  if (!p) return p.error();
+  if (sgn(p.value().x()) <= 0) return usage_error(what + " must be positive");
+  return p.value().x();
 }
 
 std::string scene_name(const SceneOptions& options) { return options.scene.empty() ? options.robot : options.scene; }

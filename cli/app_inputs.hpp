@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,12 @@ std::string scene_name(const SceneOptions& options);
 /// A polygon file of any input format, every polygon validated as exact rationals (the apps take
 /// any rational input; the sums map it onto a grid themselves where one fits).
 Result<RatPolygonSet> load_exact_polygons(const std::string& path);
+
+/// The NFP rotation tolerance (degrees) checked: at least kMinRotationTolerance; otherwise a usage
+/// error naming `what` ("--tolerance", or the API's option).
+std::optional<Error> check_rotation_tolerance(double degrees, const std::string& what);
+/// An NFP strip length: one exact positive number (as parse_exact_point reads a coordinate);
+/// errors name `what`.
+Result<mpq_class> parse_strip_length(const std::string& text, const std::string& what);
 
 }  // namespace msum::cli

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app_inputs.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "limits.hpp"
@@ -30,8 +31,7 @@ struct NfpArgs {
 int run_nfp(const NfpArgs& args) {
   auto sum = to_sum_options(args.method);
   if (!sum) return report(sum.error());
-  if (!(args.tolerance >= kMinRotationTolerance))
-    return report(kExitUsage, "--tolerance must be at least 1e-12 (degrees; rotations are found in doubles)");
+  if (auto e = check_rotation_tolerance(args.tolerance, "--tolerance")) return report(*e);
   auto instance = [&] {
     const Stage reading("reading " + args.instance);
     return parse_nesting_file(args.instance);
@@ -42,10 +42,9 @@ int run_nfp(const NfpArgs& args) {
   options.tolerance_degrees = args.tolerance;
   options.sum = sum.value();
   if (!args.strip_length.empty()) {
-    auto p = parse_exact_point(args.strip_length + ",0", "--strip-length");
-    if (!p) return report(p.error());
-    if (sgn(p.value().x()) <= 0) return report(kExitUsage, "--strip-length must be positive");
-    options.strip_length = p.value().x();
+    auto length = parse_strip_length(args.strip_length, "--strip-length");
+    if (!length) return report(length.error());
+    options.strip_length = length.value();
   }
   const std::optional<Limits> worker_limits = limits_for_workers();
   if (worker_limits) options.limits = &*worker_limits;
@@ -58,10 +57,7 @@ int run_nfp(const NfpArgs& args) {
   const NfpSet& s = set.value();
   {
     const Stage writing("writing the output");
-    std::string text = write_nfp_header(s, instance.value(), args.tolerance);
-    for (const NoFitPolygon& nfp : s.nfps) text += write_nfp_line(s, instance.value(), nfp);
-    for (const InnerFit& ifp : s.ifps) text += write_ifp_line(s, instance.value(), ifp);
-    if (int rc = write_output(args.output, text); rc != kExitOk) return rc;
+    if (int rc = write_output(args.output, write_nfp_lines(s, instance.value(), args.tolerance)); rc != kExitOk) return rc;
   }
   const bool summary = args.summary_option->count() > 0 ? args.summary : !args.output.empty();
   if (summary) {

@@ -222,6 +222,8 @@ std::string write_separation_json(const Separation& separation, const RatPoint* 
 std::string write_nfp_header(const NfpSet& set, const NestingInstance& instance, double tolerance_degrees);
 std::string write_nfp_line(const NfpSet& set, const NestingInstance& instance, const NoFitPolygon& nfp);
 std::string write_ifp_line(const NfpSet& set, const NestingInstance& instance, const InnerFit& ifp);
+/// Every line of msum nfp: the header, the nfp lines in pair order, the ifp lines.
+std::string write_nfp_lines(const NfpSet& set, const NestingInstance& instance, double tolerance_degrees);
 /// {"fits": true, "placement": ["x","y"]} or {"fits": false}.
 std::string write_placement_json(const std::optional<RatPoint>& placement);
 /// Piece count, then each convex piece as a ring, exactly (msum decompose --format dat).

@@ -70,4 +70,11 @@ std::string write_ifp_line(const NfpSet& set, const NestingInstance& instance, c
   return out;
 }
 
+std::string write_nfp_lines(const NfpSet& set, const NestingInstance& instance, double tolerance_degrees) {
+  std::string out = write_nfp_header(set, instance, tolerance_degrees);
+  for (const NoFitPolygon& nfp : set.nfps) out += write_nfp_line(set, instance, nfp);
+  for (const InnerFit& ifp : set.ifps) out += write_ifp_line(set, instance, ifp);
+  return out;
+}
+
 }  // namespace msum

@@ -22,13 +22,6 @@ NestingInstance read(const std::string& name) {
   return r.ok() ? std::move(r).value() : NestingInstance{};
 }
 
-std::string all_lines(const NfpSet& s, const NestingInstance& in) {
-  std::string out = write_nfp_header(s, in, 1e-6);
-  for (const NoFitPolygon& n : s.nfps) out += write_nfp_line(s, in, n);
-  for (const InnerFit& f : s.ifps) out += write_ifp_line(s, in, f);
-  return out;
-}
-
 bool in_closed(const RatPolygonSet& set, const RatPoint& z, bool* on_boundary) {
   for (const RatPolygonWithHoles& p : set) {
     const Location outer = locate(p.outer, z);
@@ -116,7 +109,7 @@ TEST(NoFitPolygons, SameBytesForAnyThreadCount) {
     options.threads = threads;
     auto set = no_fit_polygons(in, options);
     ASSERT_TRUE(set.ok());
-    const std::string lines = all_lines(set.value(), in);
+    const std::string lines = write_nfp_lines(set.value(), in, 1e-6);
     if (first.empty()) first = lines;
     EXPECT_EQ(lines, first) << threads << " threads";
   }

@@ -21,13 +21,6 @@ NestingInstance shirts() {
   return instance.value();
 }
 
-std::string lines(const NfpSet& s, const NestingInstance& instance) {
-  std::string out = write_nfp_header(s, instance, 1e-6);
-  for (const NoFitPolygon& nfp : s.nfps) out += write_nfp_line(s, instance, nfp);
-  for (const InnerFit& ifp : s.ifps) out += write_ifp_line(s, instance, ifp);
-  return out;
-}
-
 TEST(NfpConcurrency, ThreeWorkersWriteTheBytesOfOne) {
   const NestingInstance instance = shirts();
   NfpOptions one, three;
@@ -37,7 +30,7 @@ TEST(NfpConcurrency, ThreeWorkersWriteTheBytesOfOne) {
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a.value().sums, b.value().sums);
   EXPECT_GT(a.value().sums, 100u);
-  EXPECT_EQ(lines(a.value(), instance), lines(b.value(), instance));
+  EXPECT_EQ(write_nfp_lines(a.value(), instance, 1e-6), write_nfp_lines(b.value(), instance, 1e-6));
 }
 
 TEST(NfpConcurrency, ALimitInAWorkerStopsThemAll) {
